@@ -1,0 +1,1 @@
+# spd_tools: scene generators and file formats (issue 3)

@@ -1,0 +1,6 @@
+# One folder of tests per component; each is owned with its component.
+foreach(part nx spd render compose bench hardening)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
+    add_subdirectory(${part})
+  endif()
+endforeach()
