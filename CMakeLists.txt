@@ -29,6 +29,7 @@ find_package(PNG REQUIRED)
 find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 
 enable_testing()
+include(cmake/delta_testing.cmake)
 
 # The SMPI sub-build (the simulated Delta), configured from the default build when SimGrid is present.
 include(cmake/smpi_subbuild.cmake OPTIONAL)

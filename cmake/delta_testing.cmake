@@ -1,0 +1,36 @@
+# Helpers for tests that run under mpirun (the Open MPI build) or smpirun (the SMPI sub-build).
+# Every multi-rank test gets a timeout, so that a bug shows up as a failure, never as a hang.
+#
+#   delta_add_mpi_test(NAME n NP k [TIMEOUT s] COMMAND prog args...)
+#       mpirun -np k prog args... ; ranks beyond the cores yield when idle (see DEVELOPERS).
+#   delta_add_smpi_test(NAME n NP k PLATFORM file.xml [TIMEOUT s] [SMPI_ARGS ...] COMMAND prog args...)
+#       smpirun -np k -platform file.xml prog args... ; added only when the SMPI sub-build exists.
+
+find_program(DELTA_MPIEXEC NAMES mpirun mpiexec)
+find_program(DELTA_SMPIRUN NAMES smpirun)
+set(DELTA_MPIRUN_FLAGS --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1
+    --mca btl self,vader --bind-to none)
+
+function(delta_add_mpi_test)
+  cmake_parse_arguments(T "" "NAME;NP;TIMEOUT" "COMMAND;LABELS" ${ARGN})
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 120)
+  endif()
+  add_test(NAME ${T_NAME}
+           COMMAND ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS} -np ${T_NP} ${T_COMMAND})
+  set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "mpi;${T_LABELS}"
+                       PROCESSORS 2)
+endfunction()
+
+function(delta_add_smpi_test)
+  cmake_parse_arguments(T "" "NAME;NP;TIMEOUT;PLATFORM" "COMMAND;SMPI_ARGS;LABELS" ${ARGN})
+  if(NOT DELTA_SMPIRUN OR NOT DELTA_HAVE_SMPI)
+    return()
+  endif()
+  if(NOT T_TIMEOUT)
+    set(T_TIMEOUT 300)
+  endif()
+  add_test(NAME ${T_NAME}
+           COMMAND ${DELTA_SMPIRUN} -np ${T_NP} -platform ${T_PLATFORM} ${T_SMPI_ARGS} ${T_COMMAND})
+  set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "smpi;${T_LABELS}")
+endfunction()
