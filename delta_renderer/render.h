@@ -1,0 +1,137 @@
+/* render.h: the one-node renderer of §3.2 (the rendering loop, steps 0-7 and 9), its frame setup
+ * (the 20-frame zoom-in of §5) and its per-frame statistics (Table 3).
+ *
+ * The API the composition schemes build on:
+ *   - a ZBuffer allocated once (zbuf_alloc) and cleared per frame (zbuf_clear, step 9);
+ *   - frame_setup() fills a FrameSetup (step 0) for frame k of the zoom-in;
+ *   - render_triangles() runs steps 1-7 on a range of triangles; it keeps no state between calls
+ *     beyond the Z-buffer and the statistics, so DPFS/DPFSL may call it every n = 30 triangles;
+ *   - an optional PixelSink sees every fragment that wins the local depth test at a pixel whose
+ *     remote_mask byte is non-zero (DPFS forwards those at once); NULL costs nothing.
+ *
+ * Pixel layout: pixels[row * width + column], row 0 is the TOP row of the picture (as in the PNG),
+ * column 0 the left. Internally rasterisation is in OpenGL window coordinates (y up), so window
+ * y maps to row height-1-y.
+ */
+#ifndef DELTA_RENDER_H
+#define DELTA_RENDER_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "pixel.h"
+#include "../spd_tools/scene.h"
+
+#define RENDER_MIN_RES 64
+#define RENDER_MAX_RES 2048
+#define RENDER_MAX_LIGHTS SCENE_MAX_LIGHTS
+
+/* ---- Z-buffer (step 0 / step 9) ---- */
+struct ZBuffer {
+  int width, height;
+  pixel_t* pixels; /* width * height keys; PIXEL_EMPTY where nothing was drawn */
+};
+
+/* 0, or -1 with a message (size out of [RENDER_MIN_RES, RENDER_MAX_RES], or no memory). */
+int zbuf_alloc(ZBuffer* zbuf, int width, int height, char* err, size_t errlen);
+void zbuf_clear(ZBuffer* zbuf); /* every pixel to PIXEL_EMPTY */
+void zbuf_free(ZBuffer* zbuf);
+
+/* ---- settings chosen once per run ---- */
+enum SubpixelMode {
+  SUBPIXEL_KEEP = 0,    /* accurate (the default): subpixel triangles are rasterised like any other */
+  SUBPIXEL_DISCARD = 1  /* the paper's §5: triangles of screen area below one pixel are dropped */
+};
+
+#define RENDER_LIGHTS_ALL (-1)
+
+struct RenderSettings {
+  int width, height;   /* RENDER_MIN_RES..RENDER_MAX_RES; default 512 x 512 */
+  int subpixel_mode;   /* SubpixelMode */
+  int cull_backfaces;  /* 1 (the paper, default): back faces dropped at step 2; 0: drawn too */
+  int lights;          /* how many of the scene's lights: 1 (default: the first), N, or RENDER_LIGHTS_ALL */
+  float ambient;       /* global ambient term (OpenGL's default light model ambient 0.2) */
+  float zoom_start;    /* camera distance of frame 1 as a multiple of the SPD view's distance (3) */
+  int geometry_only;   /* benchmark: run steps 1-5 (and setup) but draw nothing */
+};
+
+void render_settings_default(RenderSettings* settings);
+
+/* ---- per-frame setup (step 0) ---- */
+struct FrameSetup {
+  int width, height;
+  int frame, num_frames;
+  /* OpenGL-style matrices, column-major (m[col*4+row]), as glLoadMatrixf takes them */
+  float modelview[16];  /* gluLookAt(eye, at, up) */
+  float projection[16]; /* gluPerspective(fov_deg, aspect 1, near_z, far_z) */
+  float mvp[16];        /* projection * modelview */
+  float viewport[4];    /* x, y, width, height: glViewport */
+  float eye_world[3], at_world[3], up_world[3];
+  float fov_deg;
+  float near_z, far_z;  /* positive distances along -z in eye space */
+  int num_lights;
+  float light_world[RENDER_MAX_LIGHTS][3];
+  float light_eye[RENDER_MAX_LIGHTS][3];
+  float light_rgb[RENDER_MAX_LIGHTS][3];
+  float ambient;
+  float background[3];
+  int cull_backfaces;
+  int subpixel_mode;
+  int geometry_only;
+};
+
+/* Fill setup for frame (1-based) of num_frames of the zoom-in of scene. 0, or -1 with a message
+ * (bad frame numbers, non-finite or degenerate view, no light, empty scene). */
+int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSettings* settings,
+                FrameSetup* setup, char* err, size_t errlen);
+
+/* ---- fragments for remote owners (DPFS / DPFSL) ---- */
+struct PixelSink {
+  const uint8_t* remote_mask; /* width*height bytes, same layout as ZBuffer::pixels */
+  void (*emit)(PixelSink* sink, uint32_t pixel_index, pixel_t key);
+  void* user;
+};
+
+/* ---- per-frame statistics ---- */
+struct RenderStats {
+  int64_t triangles_in;       /* given to render_triangles */
+  int64_t culled;             /* back-facing (step 2) */
+  int64_t rejected;           /* wholly outside the view volume */
+  int64_t trivially_accepted; /* inside the guard band and between near and far: no clipping */
+  int64_t clipped;            /* went through the clipper (step 5) */
+  int64_t subpixel;           /* reached scan conversion with screen area below one pixel */
+  int64_t subpixel_discarded; /* of those, dropped (SUBPIXEL_DISCARD only) */
+  int64_t no_pixel;           /* reached scan conversion but covered no pixel centre */
+  int64_t rasterised;         /* covered at least one pixel centre */
+  int64_t fragments;          /* pixel centres covered (before the depth test) */
+  int64_t fragments_written;  /* fragments that won the depth test when drawn */
+  int64_t fragments_emitted;  /* given to a PixelSink */
+  double area_sum;            /* screen area in pixels of the triangles reaching scan conversion */
+  int64_t area_count;         /* how many triangles area_sum adds up */
+};
+
+void render_stats_clear(RenderStats* stats);
+void render_stats_add(RenderStats* total, const RenderStats* part);
+/* Table 3: average triangle size = area_sum / area_count (pixels);
+ * depth complexity = fragments / (width * height). */
+double render_stats_avg_triangle_size(const RenderStats* stats);
+double render_stats_depth_complexity(const RenderStats* stats, int width, int height);
+
+/* ---- the rendering loop, steps 1-7 ---- */
+void render_triangles(const FrameSetup* setup, const Triangle* tris, long count, ZBuffer* zbuf,
+                      PixelSink* sink, RenderStats* stats);
+
+/* ---- the final picture ---- */
+/* Colour of every pixel (the background where empty) into out: width*height*channels bytes,
+ * channels 3 (RGB) or 4 (RGBA, alpha 255), top row first. */
+void image_resolve(const ZBuffer* zbuf, const float background[3], int channels, uint8_t* out);
+
+/* Write an RGB/RGBA PNG via a temporary file renamed into place. 0, or -1 with a message. */
+int image_write_png(const char* path, const uint8_t* pixels, int width, int height, int channels,
+                    char* err, size_t errlen);
+
+/* Read a PNG as RGBA8 (malloc'd into *pixels). 0, or -1 with a message. */
+int image_read_png(const char* path, uint8_t** pixels, int* width, int* height, char* err,
+                   size_t errlen);
+
+#endif
