@@ -1,1 +1,9 @@
-# nx_shim: the NX library (owned by the nx_shim work; see issue 2)
+# nx_shim: Intel NX on MPI (the library `nx`, linkable from C and C++) and the logical mesh.
+add_library(nx STATIC nx_core.cpp nx_collective.cpp logical_mesh.cpp nx_sim.cpp)
+target_include_directories(nx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+if(DELTA_SMPI)
+  # smpicc/smpicxx wrap compile and link; the shim needs to know it runs simulated.
+  target_compile_definitions(nx PRIVATE NX_SMPI=1)
+else()
+  target_link_libraries(nx PUBLIC MPI::MPI_CXX MPI::MPI_C)
+endif()

@@ -1,0 +1,27 @@
+/* nx_internal.h: what the parts of the shim share (not for programs). */
+#ifndef NX_SHIM_NX_INTERNAL_H
+#define NX_SHIM_NX_INTERNAL_H
+
+#include <mpi.h>
+
+#include "nx.h"
+
+extern int nx_started;
+extern MPI_Comm nx_comm;
+extern long nx_me, nx_nodes;
+
+void nx_start(int* argc, char*** argv);
+#define NX_ENSURE_STARTED()                  \
+  do {                                       \
+    if (__builtin_expect(!nx_started, 0))    \
+      nx_start(0, 0);                        \
+  } while (0)
+
+/* Prints "nx: node N: <message>" and ends the whole job with status 1. */
+[[noreturn]] void nx_fatal(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
+
+/* Waits for an MPI request while serving incoming NX messages and handlers, so that a node
+ * waiting in a collective never blocks a sender. */
+void nx_wait_request(MPI_Request* req);
+
+#endif
