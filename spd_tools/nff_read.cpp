@@ -1,5 +1,295 @@
+/* nff_read.cpp: the NFF reader (grammar in SPD.md §4, SPD's NFF.TXT). Token-based, so line
+ * breaks inside an entity do not matter; every error names the file and line. */
+#include <errno.h>
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
 #include "nff.h"
+#include "spd_emit.h"
 #include "spd_util.h"
-int nff_read(const char* path, Scene*, const NffReadOptions*, char* err, size_t errlen) {
-  return spd_fail(err, errlen, "%s: NFF reading not yet implemented", path);
+#include "tessellate.h"
+
+#define NFF_MAX_POLY 1000000 /* vertices in one polygon; beyond that the file is broken */
+
+struct NffParser {
+  const char* path;
+  char* text;       /* whole file, NUL-terminated */
+  char* pos;
+  int line;         /* line of the current position */
+  int token_line;   /* line of the last token returned */
+  char* err;
+  size_t errlen;
+};
+
+/* Next whitespace-separated token (skipping # comments), NUL-terminated in place; NULL at end. */
+static char* next_token(NffParser* p) {
+  for (;;) {
+    while (*p->pos == ' ' || *p->pos == '\t' || *p->pos == '\r' || *p->pos == '\n') {
+      if (*p->pos == '\n') p->line++;
+      p->pos++;
+    }
+    if (*p->pos == '#') {
+      while (*p->pos && *p->pos != '\n') p->pos++;
+      continue;
+    }
+    break;
+  }
+  if (!*p->pos) return NULL;
+  char* start = p->pos;
+  while (*p->pos && *p->pos != ' ' && *p->pos != '\t' && *p->pos != '\r' && *p->pos != '\n' &&
+         *p->pos != '#')
+    p->pos++;
+  p->token_line = p->line;
+  if (*p->pos == '#') {
+    /* a comment glued to a token: keep the comment for the next call */
+    size_t len = (size_t)(p->pos - start);
+    static char glued[256];
+    if (len >= sizeof glued) len = sizeof glued - 1;
+    memcpy(glued, start, len);
+    glued[len] = 0;
+    return glued;
+  }
+  if (*p->pos) {
+    if (*p->pos == '\n') p->line++;
+    *p->pos++ = 0;
+  }
+  return start;
+}
+
+/* Peek: is the next token a number (so an optional field is present)? */
+static int next_is_number(NffParser* p) {
+  char* q = p->pos;
+  while (*q == ' ' || *q == '\t' || *q == '\r' || *q == '\n') q++;
+  if (*q == '#' || !*q) return 0;
+  char* end;
+  strtod(q, &end);
+  return end != q && (*end == 0 || *end == ' ' || *end == '\t' || *end == '\r' || *end == '\n' ||
+                      *end == '#');
+}
+
+static int read_numbers(NffParser* p, double* out, int count, const char* what) {
+  for (int i = 0; i < count; i++) {
+    char* t = next_token(p);
+    if (!t)
+      return spd_fail(p->err, p->errlen, "%s:%d: file ends inside '%s' (expected %d numbers, got %d)",
+                      p->path, p->line, what, count, i);
+    char* end;
+    errno = 0;
+    out[i] = strtod(t, &end);
+    if (end == t || *end)
+      return spd_fail(p->err, p->errlen, "%s:%d: '%s': expected a number, got '%s'", p->path,
+                      p->token_line, what, t);
+    if (!isfinite(out[i]))
+      return spd_fail(p->err, p->errlen, "%s:%d: '%s': value '%s' is not finite", p->path,
+                      p->token_line, what, t);
+  }
+  return 0;
+}
+
+static int expect_keyword(NffParser* p, const char* kw) {
+  char* t = next_token(p);
+  if (!t || strcmp(t, kw) != 0)
+    return spd_fail(p->err, p->errlen, "%s:%d: in 'v': expected '%s', got '%s'", p->path,
+                    t ? p->token_line : p->line, kw, t ? t : "end of file");
+  return 0;
+}
+
+static int read_count(NffParser* p, const char* what, int* n) {
+  double v;
+  if (read_numbers(p, &v, 1, what) != 0) return -1;
+  if (v != floor(v) || v < 3 || v > NFF_MAX_POLY)
+    return spd_fail(p->err, p->errlen, "%s:%d: '%s': vertex count %g must be an integer 3..%d",
+                    p->path, p->token_line, what, v, NFF_MAX_POLY);
+  *n = (int)v;
+  return 0;
+}
+
+static int push_tess(Scene* s, int64_t* cap, const TessTriangle* t, int count, const float rgb[3]) {
+  for (int i = 0; i < count; i++)
+    if (scene_push_triangle(s, cap, t[i].p, rgb) != 0) return -1;
+  return 0;
+}
+
+static int parse(NffParser* p, Scene* s, const NffReadOptions* o) {
+  int64_t cap = 0;
+  float rgb[3] = {1.0f, 1.0f, 1.0f}; /* NFF gives no default material; white, Kd 1 */
+  int sphere_res = o->sphere_resolution ? o->sphere_resolution : 4;
+  int cone_res = o->cone_resolution ? o->cone_resolution : 4;
+  if (sphere_res < 1 || sphere_res > 64 || cone_res < 1 || cone_res > 64)
+    return spd_fail(p->err, p->errlen, "%s: tessellation resolution out of range 1..64", p->path);
+  TessTriangle* tess = (TessTriangle*)malloc(
+      sizeof(TessTriangle) * (size_t)(tess_sphere_count(sphere_res) > tess_cone_count(cone_res)
+                                          ? tess_sphere_count(sphere_res)
+                                          : tess_cone_count(cone_res)));
+  double* poly = NULL;
+  size_t poly_cap = 0;
+  int rc = 0;
+  if (!tess) return spd_fail(p->err, p->errlen, "%s: out of memory", p->path);
+#define NFF_TRY(x) \
+  do {             \
+    if ((x) != 0) { rc = -1; goto done; } \
+  } while (0)
+#define NFF_OOM() \
+  do { rc = spd_fail(p->err, p->errlen, "%s:%d: out of memory", p->path, p->token_line); goto done; } while (0)
+  for (char* t; (t = next_token(p)) != NULL;) {
+    int line = p->token_line;
+    double v[8];
+    if (!strcmp(t, "v")) {
+      NFF_TRY(expect_keyword(p, "from"));
+      NFF_TRY(read_numbers(p, v, 3, "from"));
+      for (int i = 0; i < 3; i++) s->view.from[i] = (float)v[i];
+      NFF_TRY(expect_keyword(p, "at"));
+      NFF_TRY(read_numbers(p, v, 3, "at"));
+      for (int i = 0; i < 3; i++) s->view.at[i] = (float)v[i];
+      NFF_TRY(expect_keyword(p, "up"));
+      NFF_TRY(read_numbers(p, v, 3, "up"));
+      for (int i = 0; i < 3; i++) s->view.up[i] = (float)v[i];
+      NFF_TRY(expect_keyword(p, "angle"));
+      NFF_TRY(read_numbers(p, v, 1, "angle"));
+      if (!(v[0] > 0.0 && v[0] < 180.0)) {
+        rc = spd_fail(p->err, p->errlen, "%s:%d: angle %g outside (0, 180) degrees", p->path,
+                      p->token_line, v[0]);
+        goto done;
+      }
+      s->view.angle_deg = (float)v[0];
+      NFF_TRY(expect_keyword(p, "hither"));
+      NFF_TRY(read_numbers(p, v, 1, "hither"));
+      if (v[0] < 0.0) {
+        rc = spd_fail(p->err, p->errlen, "%s:%d: negative hither %g", p->path, p->token_line, v[0]);
+        goto done;
+      }
+      s->view.hither = (float)v[0];
+      NFF_TRY(expect_keyword(p, "resolution"));
+      NFF_TRY(read_numbers(p, v, 2, "resolution"));
+      if (v[0] != floor(v[0]) || v[1] != floor(v[1]) || v[0] < 1 || v[1] < 1 || v[0] > 65536 ||
+          v[1] > 65536) {
+        rc = spd_fail(p->err, p->errlen, "%s:%d: resolution %g %g must be integers 1..65536",
+                      p->path, p->token_line, v[0], v[1]);
+        goto done;
+      }
+      s->view.xres = (int32_t)v[0];
+      s->view.yres = (int32_t)v[1];
+    } else if (!strcmp(t, "b")) {
+      NFF_TRY(read_numbers(p, v, 3, "b"));
+      for (int i = 0; i < 3; i++) s->background[i] = (float)v[i];
+    } else if (!strcmp(t, "l")) {
+      NFF_TRY(read_numbers(p, v, 3, "l"));
+      v[3] = v[4] = v[5] = 1.0;
+      if (next_is_number(p)) NFF_TRY(read_numbers(p, v + 3, 3, "l (colour)"));
+      if (s->num_lights >= SCENE_MAX_LIGHTS) {
+        rc = spd_fail(p->err, p->errlen, "%s:%d: more than %d lights", p->path, line,
+                      SCENE_MAX_LIGHTS);
+        goto done;
+      }
+      SceneLight* l = &s->lights[s->num_lights++];
+      for (int i = 0; i < 3; i++) {
+        l->pos[i] = (float)v[i];
+        l->rgb[i] = (float)v[3 + i];
+      }
+    } else if (!strcmp(t, "f")) {
+      NFF_TRY(read_numbers(p, v, 8, "f"));
+      for (int i = 0; i < 3; i++) rgb[i] = (float)(v[3] * v[i]);
+    } else if (!strcmp(t, "s")) {
+      NFF_TRY(read_numbers(p, v, 4, "s"));
+      if (v[3] == 0.0) {
+        rc = spd_fail(p->err, p->errlen, "%s:%d: sphere of radius 0", p->path, line);
+        goto done;
+      }
+      if (o->triangles_only) continue;
+      int n = tess_sphere(v, v[3], sphere_res, tess);
+      if (push_tess(s, &cap, tess, n, rgb) != 0) NFF_OOM();
+    } else if (!strcmp(t, "c")) {
+      NFF_TRY(read_numbers(p, v, 8, "c"));
+      if (v[0] == v[4] && v[1] == v[5] && v[2] == v[6]) {
+        rc = spd_fail(p->err, p->errlen, "%s:%d: cone with base = apex", p->path, line);
+        goto done;
+      }
+      if (o->triangles_only) continue;
+      int n = tess_cone(v, v[3], v + 4, v[7], cone_res, tess);
+      if (push_tess(s, &cap, tess, n, rgb) != 0) NFF_OOM();
+    } else if (!strcmp(t, "p") || !strcmp(t, "pp")) {
+      int with_normals = t[1] == 'p';
+      const char* what = with_normals ? "pp" : "p";
+      int n = 0;
+      NFF_TRY(read_count(p, what, &n));
+      int per = with_normals ? 6 : 3;
+      if ((size_t)n * 3 > poly_cap) {
+        poly_cap = (size_t)n * 3;
+        double* grown = (double*)realloc(poly, poly_cap * sizeof(double));
+        if (!grown) NFF_OOM();
+        poly = grown;
+      }
+      for (int i = 0; i < n; i++) {
+        NFF_TRY(read_numbers(p, v, per, what));
+        memcpy(poly + 3 * i, v, 3 * sizeof(double));
+      }
+      if (o->triangles_only && n > 3) continue;
+      /* fan from vertex 0 (NFF: convex, CCW as seen from the front) */
+      for (int i = 1; i + 1 < n; i++) {
+        double tri[3][3];
+        memcpy(tri[0], poly, sizeof tri[0]);
+        memcpy(tri[1], poly + 3 * i, sizeof tri[1]);
+        memcpy(tri[2], poly + 3 * (i + 1), sizeof tri[2]);
+        if (scene_push_triangle(s, &cap, tri, rgb) != 0) NFF_OOM();
+      }
+    } else {
+      rc = spd_fail(p->err, p->errlen, "%s:%d: unknown NFF entity '%s'", p->path, line, t);
+      goto done;
+    }
+  }
+done:
+  free(tess);
+  free(poly);
+  return rc;
+#undef NFF_TRY
+#undef NFF_OOM
+}
+
+int nff_read(const char* path, Scene* out, const NffReadOptions* opts, char* err, size_t errlen) {
+  NffReadOptions o;
+  if (opts) o = *opts; else memset(&o, 0, sizeof o);
+  FILE* f = fopen(path, "rb");
+  if (!f) return spd_fail(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+  if (fseek(f, 0, SEEK_END) != 0) {
+    fclose(f);
+    return spd_fail(err, errlen, "%s: cannot seek", path);
+  }
+  long size = ftell(f);
+  rewind(f);
+  char* text = (char*)malloc((size_t)(size > 0 ? size : 0) + 1);
+  if (!text) {
+    fclose(f);
+    return spd_fail(err, errlen, "%s: out of memory for %ld bytes", path, size);
+  }
+  size_t got = fread(text, 1, (size_t)size, f);
+  fclose(f);
+  if ((long)got != size) {
+    free(text);
+    return spd_fail(err, errlen, "%s: read error", path);
+  }
+  text[got] = 0;
+  if (memchr(text, 0, got) != NULL) {
+    size_t off = (size_t)((char*)memchr(text, 0, got) - text);
+    free(text);
+    return spd_fail(err, errlen, "%s: byte %zu: NUL byte in a text file (not NFF?)", path, off);
+  }
+  Scene s;
+  scene_init(&s);
+  /* name: the file's base name without extension */
+  const char* base = strrchr(path, '/');
+  base = base ? base + 1 : path;
+  snprintf(s.name, sizeof s.name, "%s", base);
+  char* dot = strrchr(s.name, '.');
+  if (dot && dot != s.name) *dot = 0;
+  NffParser p = {path, text, text, 1, 1, err, errlen};
+  int rc = parse(&p, &s, &o);
+  free(text);
+  if (rc != 0) {
+    scene_free(&s);
+    return -1;
+  }
+  scene_free(out);
+  *out = s;
+  return 0;
 }
