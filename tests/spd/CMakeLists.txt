@@ -10,3 +10,7 @@ function(spd_add_test name)
 endfunction()
 
 spd_add_test(counts)
+spd_add_test(reference ${SPD_TEST_DATA})
+spd_add_test(winding)
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+spd_add_test(roundtrip ${CMAKE_CURRENT_BINARY_DIR}/tmp)
