@@ -1,0 +1,85 @@
+/* bbox.cpp: bounding boxes per portion and packed strips for PPB (§4.4). */
+#include "bbox.h"
+
+#include <string.h>
+
+void bbox_scan_parts(const pixel_t* zbuf, const RegionMap* map, BBox* boxes) {
+  int nodes = map->rows * map->cols;
+  for (int n = 0; n < nodes; n++) boxes[n] = bbox_empty();
+  const int w = map->width;
+  for (int y = 0; y < map->height; y++) {
+    const pixel_t* line = zbuf + (int64_t)y * w;
+    const int32_t* own = map->owner + (int64_t)y * w;
+    for (int x = 0; x < w; x++) {
+      if (line[x] == PIXEL_EMPTY) continue;
+      BBox* b = &boxes[own[x]];
+      if (x < b->x0) b->x0 = x;
+      if (x > b->x1) b->x1 = x;
+      if (y < b->y0) b->y0 = y;
+      b->y1 = y; /* rows arrive in increasing order */
+    }
+  }
+}
+
+BBox bbox_of_runs(const PixelRun* runs, int32_t count, int width) {
+  BBox b = bbox_empty();
+  for (int32_t k = 0; k < count; k++) {
+    int32_t y0 = runs[k].begin / width, y1 = (runs[k].end - 1) / width;
+    BBox r;
+    r.y0 = y0;
+    r.y1 = y1;
+    if (y0 == y1) {
+      r.x0 = runs[k].begin % width;
+      r.x1 = (runs[k].end - 1) % width;
+    } else {
+      r.x0 = 0;
+      r.x1 = width - 1;
+    }
+    b = bbox_hull(b, r);
+  }
+  return b;
+}
+
+enum StripMode { STRIP_COUNT, STRIP_PACK, STRIP_UNPACK_MIN };
+
+/* Walks the strips of box inside runs in order; one walker, so sender and receiver agree. */
+static int64_t strip_walk(const PixelRun* runs, int32_t count, int width, BBox box, int mode,
+                          const pixel_t* src_image, pixel_t* dst_image, pixel_t* out,
+                          const pixel_t* in) {
+  int64_t n = 0;
+  if (bbox_is_empty(box)) return 0;
+  for (int32_t k = 0; k < count; k++) {
+    int32_t rb = runs[k].begin, re = runs[k].end;
+    int32_t ya = rb / width, yb = (re - 1) / width;
+    if (ya < box.y0) ya = box.y0;
+    if (yb > box.y1) yb = box.y1;
+    for (int32_t y = ya; y <= yb; y++) {
+      int32_t a = y * width + box.x0, b = y * width + box.x1 + 1;
+      if (a < rb) a = rb;
+      if (b > re) b = re;
+      if (a >= b) continue;
+      if (mode == STRIP_PACK) {
+        memcpy(out + n, src_image + a, (size_t)(b - a) * sizeof(pixel_t));
+      } else if (mode == STRIP_UNPACK_MIN) {
+        const pixel_t* s = in + n - a;
+        for (int32_t t = a; t < b; t++) dst_image[t] = pixel_min(dst_image[t], s[t]);
+      }
+      n += b - a;
+    }
+  }
+  return n;
+}
+
+int64_t bbox_strip_pixels(const PixelRun* runs, int32_t count, int width, BBox box) {
+  return strip_walk(runs, count, width, box, STRIP_COUNT, 0, 0, 0, 0);
+}
+
+int64_t bbox_pack_strips(const pixel_t* zbuf, const PixelRun* runs, int32_t count, int width,
+                         BBox box, pixel_t* out) {
+  return strip_walk(runs, count, width, box, STRIP_PACK, zbuf, 0, out, 0);
+}
+
+int64_t bbox_unpack_strips_min(pixel_t* zbuf, const PixelRun* runs, int32_t count, int width,
+                               BBox box, const pixel_t* in) {
+  return strip_walk(runs, count, width, box, STRIP_UNPACK_MIN, 0, zbuf, 0, in);
+}

@@ -1,0 +1,235 @@
+/* compose.cpp: the composition contract of §4 -- scheme names, set-up of the regions and the
+ * bounded buffers every scheme uses, the per-frame entry point and the serial reference. */
+#include "compose.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const char* const scheme_names[SCHEME_COUNT] = {"bs", "pp", "ppb", "dpf", "dpfl", "dpfs", "dpfsl"};
+
+const char* compose_scheme_name(int scheme) {
+  return scheme >= 0 && scheme < SCHEME_COUNT ? scheme_names[scheme] : "?";
+}
+
+int compose_scheme_parse(const char* name) {
+  for (int s = 0; s < SCHEME_COUNT; s++)
+    if (strcmp(name, scheme_names[s]) == 0) return s;
+  return -1;
+}
+
+int compose_scheme_layout(int scheme) {
+  if (scheme == SCHEME_BS) return REGION_HALVING;
+  if (scheme == SCHEME_DPFL || scheme == SCHEME_DPFSL) return REGION_INTERLEAVED;
+  return REGION_COHERENT;
+}
+
+int compose_scheme_overlaps_rendering(int scheme) {
+  return scheme == SCHEME_DPFS || scheme == SCHEME_DPFSL;
+}
+
+void compose_options_default(ComposeOptions* opt) {
+  memset(opt, 0, sizeof *opt);
+  opt->scheme = SCHEME_DPFSL;
+  opt->width = 512;
+  opt->height = 512;
+  opt->rows = 1;
+  opt->cols = 1;
+  opt->buffer_bytes = COMPOSE_DEFAULT_BUFFER_BYTES;
+  opt->poll_every = COMPOSE_DEFAULT_POLL_EVERY;
+  opt->message_bytes = COMPOSE_DEFAULT_MESSAGE_BYTES;
+}
+
+void compose_counters_clear(ComposeCounters* c) { memset(c, 0, sizeof *c); }
+
+void compose_counters_add(ComposeCounters* t, const ComposeCounters* p) {
+  t->active_pixels += p->active_pixels;
+  t->pixels_composed += p->pixels_composed;
+  t->bytes_packed += p->bytes_packed;
+  t->bytes_unpacked += p->bytes_unpacked;
+  for (int k = 0; k < COMPOSE_PHASES; k++) {
+    t->messages_sent[k] += p->messages_sent[k];
+    t->bytes_sent[k] += p->bytes_sent[k];
+    t->pixels_sent[k] += p->pixels_sent[k];
+    t->messages_received[k] += p->messages_received[k];
+    t->duplicate_pixels[k] += p->duplicate_pixels[k];
+  }
+  t->polls += p->polls;
+}
+
+static int fail(char* err, size_t errlen, const char* what) {
+  snprintf(err, errlen, "compose: %s", what);
+  return -1;
+}
+
+int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, int my_node,
+                 char* err, size_t errlen) {
+  memset(ctx, 0, sizeof *ctx);
+  ctx->opt = *opt;
+  if (opt->scheme < 0 || opt->scheme >= SCHEME_COUNT) return fail(err, errlen, "unknown scheme");
+  if (opt->rows < 1 || opt->cols < 1 || (int64_t)opt->rows * opt->cols != num_nodes) {
+    snprintf(err, errlen, "compose: mesh %d x %d does not fit %d nodes", opt->rows, opt->cols,
+             num_nodes);
+    return -1;
+  }
+  if (num_nodes > COMPOSE_MAX_NODES) {
+    snprintf(err, errlen, "compose: %d nodes; at most %d", num_nodes, COMPOSE_MAX_NODES);
+    return -1;
+  }
+  if (my_node < 0 || my_node >= num_nodes) return fail(err, errlen, "node out of range");
+  if (opt->buffer_bytes < COMPOSE_MIN_BUFFER_BYTES || opt->buffer_bytes > COMPOSE_MAX_BUFFER_BYTES ||
+      opt->message_bytes < COMPOSE_MIN_BUFFER_BYTES || opt->message_bytes > COMPOSE_MAX_BUFFER_BYTES) {
+    snprintf(err, errlen, "compose: message buffers must hold %d to %d bytes (got %d and %d)",
+             COMPOSE_MIN_BUFFER_BYTES, COMPOSE_MAX_BUFFER_BYTES, opt->buffer_bytes,
+             opt->message_bytes);
+    return -1;
+  }
+  if (opt->poll_every < 1) {
+    snprintf(err, errlen, "compose: --poll-every must be at least 1 (got %d)", opt->poll_every);
+    return -1;
+  }
+  ctx->num_nodes = num_nodes;
+  ctx->my_node = my_node;
+  ctx->my_row = my_node / opt->cols;
+  ctx->my_col = my_node % opt->cols;
+  ctx->screen_pixels = (int64_t)opt->width * opt->height;
+  if (region_map_build(&ctx->map, compose_scheme_layout(opt->scheme), opt->width, opt->height,
+                       opt->rows, opt->cols, err, errlen) != 0)
+    return -1;
+
+  int64_t portion = 0;
+  for (int i = 0; i < opt->rows; i++)
+    if (ctx->map.row_sets[i].pixels > portion) portion = ctx->map.row_sets[i].pixels;
+  if (opt->scheme == SCHEME_BS) portion = ctx->screen_pixels / 2 + 1;
+  ctx->portion_capacity = portion;
+  int s = opt->scheme;
+  if (s == SCHEME_BS || s == SCHEME_PP || s == SCHEME_PPB) {
+    /* PPB's messages carry a BBox (16 bytes = 2 pixels) before the strips */
+    ctx->recv_pixels = (pixel_t*)malloc((size_t)(portion + 2) * sizeof(pixel_t));
+    if (!ctx->recv_pixels) goto oom;
+  }
+  if (s == SCHEME_PPB) {
+    ctx->send_pixels = (pixel_t*)malloc((size_t)(portion + 2) * sizeof(pixel_t));
+    ctx->part_boxes = (BBox*)malloc((size_t)num_nodes * sizeof(BBox));
+    if (!ctx->send_pixels || !ctx->part_boxes) goto oom;
+  }
+  if (s == SCHEME_DPF || s == SCHEME_DPFL) {
+    for (int k = 0; k < 2; k++)
+      if (pmb_alloc(&ctx->msg_send[k], opt->message_bytes) != 0 ||
+          pmb_alloc(&ctx->msg_recv[k], opt->message_bytes) != 0)
+        goto oom;
+  }
+  if (s == SCHEME_DPFS || s == SCHEME_DPFSL) {
+    ctx->remote_mask = (uint8_t*)malloc((size_t)ctx->screen_pixels);
+    ctx->dpfs_out_a = (DpfsOutBuffer*)calloc((size_t)opt->rows, sizeof(DpfsOutBuffer));
+    ctx->dpfs_out_b = (DpfsOutBuffer*)calloc((size_t)opt->cols, sizeof(DpfsOutBuffer));
+    if (!ctx->remote_mask || !ctx->dpfs_out_a || !ctx->dpfs_out_b) goto oom;
+    for (int64_t t = 0; t < ctx->screen_pixels; t++)
+      ctx->remote_mask[t] = ctx->map.owner[t] != my_node;
+    for (int i = 0; i < opt->rows; i++) {
+      DpfsOutBuffer* o = &ctx->dpfs_out_a[i];
+      o->flight_mid = -1;
+      o->node = (long)i * opt->cols + ctx->my_col;
+      if (i == ctx->my_row) continue;
+      if (pmb_alloc(&o->fill, opt->buffer_bytes) != 0 || pmb_alloc(&o->flight, opt->buffer_bytes) != 0)
+        goto oom;
+    }
+    for (int j = 0; j < opt->cols; j++) {
+      DpfsOutBuffer* o = &ctx->dpfs_out_b[j];
+      o->flight_mid = -1;
+      o->node = (long)ctx->my_row * opt->cols + j;
+      if (j == ctx->my_col) continue;
+      if (pmb_alloc(&o->fill, opt->buffer_bytes) != 0 || pmb_alloc(&o->flight, opt->buffer_bytes) != 0)
+        goto oom;
+    }
+    for (int k = 0; k < 2; k++)
+      if (pmb_alloc(&ctx->msg_recv[k], opt->buffer_bytes) != 0) goto oom;
+  }
+  if (opt->audit) {
+    ctx->audit_stamp = (uint32_t*)calloc((size_t)ctx->screen_pixels, sizeof(uint32_t));
+    if (!ctx->audit_stamp) goto oom;
+  }
+  return 0;
+oom:
+  compose_free(ctx);
+  return fail(err, errlen, "out of memory for the composition buffers");
+}
+
+void compose_free(ComposeContext* ctx) {
+  region_map_free(&ctx->map);
+  free(ctx->recv_pixels);
+  free(ctx->send_pixels);
+  free(ctx->part_boxes);
+  for (int k = 0; k < 2; k++) {
+    pmb_free(&ctx->msg_send[k]);
+    pmb_free(&ctx->msg_recv[k]);
+  }
+  if (ctx->dpfs_out_a)
+    for (int i = 0; i < ctx->opt.rows; i++) {
+      pmb_free(&ctx->dpfs_out_a[i].fill);
+      pmb_free(&ctx->dpfs_out_a[i].flight);
+    }
+  if (ctx->dpfs_out_b)
+    for (int j = 0; j < ctx->opt.cols; j++) {
+      pmb_free(&ctx->dpfs_out_b[j].fill);
+      pmb_free(&ctx->dpfs_out_b[j].flight);
+    }
+  free(ctx->dpfs_out_a);
+  free(ctx->dpfs_out_b);
+  free(ctx->remote_mask);
+  free(ctx->audit_stamp);
+  memset(ctx, 0, sizeof *ctx);
+}
+
+/* DPFS given a whole sub-image: its remote pixels are the fragments, a scanline per "item". */
+struct WholeImageSource {
+  ComposeContext* ctx;
+  pixel_t* image;
+};
+
+static void whole_image_chunk(void* user, int64_t first, int64_t count, pixel_t* zbuf) {
+  WholeImageSource* src = (WholeImageSource*)user;
+  ComposeContext* ctx = src->ctx;
+  int w = ctx->opt.width;
+  for (int64_t y = first; y < first + count; y++) {
+    for (int x = 0; x < w; x++) {
+      uint32_t t = (uint32_t)(y * w + x);
+      pixel_t key = src->image[t];
+      if (key == PIXEL_EMPTY) continue;
+      if (ctx->remote_mask[t]) compose_dpfs_emit(ctx, t, key);
+      else zbuf[t] = pixel_min(zbuf[t], key);
+    }
+  }
+}
+
+void compose_frame(ComposeContext* ctx, pixel_t* zbuf) {
+  compose_counters_clear(&ctx->counters);
+  ctx->audit_epoch += 2;
+  switch (ctx->opt.scheme) {
+    case SCHEME_BS: compose_bs(ctx, zbuf); break;
+    case SCHEME_PP: compose_pp(ctx, zbuf); break;
+    case SCHEME_PPB:
+      compose_ppb_prepare(ctx, zbuf);
+      compose_ppb(ctx, zbuf);
+      break;
+    case SCHEME_DPF:
+    case SCHEME_DPFL: compose_dpf(ctx, zbuf); break;
+    default: {
+      /* the fragments come from the image itself; its local pixels stay where they are */
+      WholeImageSource src = {ctx, zbuf};
+      double rend_end;
+      compose_dpfs_frame(ctx, zbuf, ctx->opt.height, whole_image_chunk, &src, &rend_end);
+      break;
+    }
+  }
+}
+
+void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels) {
+  for (int64_t t = 0; t < pixels; t++) acc[t] = pixel_min(acc[t], subimage[t]);
+}
+
+int64_t compose_count_active(const pixel_t* zbuf, int64_t pixels) {
+  int64_t n = 0;
+  for (int64_t t = 0; t < pixels; t++) n += zbuf[t] != PIXEL_EMPTY;
+  return n;
+}

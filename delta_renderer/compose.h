@@ -1,0 +1,148 @@
+/* compose.h: the contract of the image composition schemes of §4 (BS §4.1, PP §4.2, PPB §4.4,
+ * DPF §4.5, DPFL §4.6, DPFS/DPFSL §4.7) on an r x c logical mesh of N = r * c nodes.
+ *
+ * Before composition every node holds a full-screen local Z-buffer of pixel_t (pixel.h):
+ * width * height keys, PIXEL_EMPTY where it drew nothing. The depth test is the unsigned
+ * minimum of two keys, so any composition order gives the same bits.
+ *
+ * After composition node n holds, at the positions of its final region, the minimum over all N
+ * sub-images; pixels outside its region are left in an unspecified state. The final regions
+ * are described by the context's RegionMap (region_map.h): the owner of every pixel and, per
+ * node and per mesh row, the runs of pixel indices it owns. The gather (gather.h) and the tests
+ * read the same map, so they never depend on how a scheme got there.
+ *
+ * Pixel index = row * width + column, row 0 the top row (render.h's layout).
+ *
+ * Setup is local and deterministic: every node computes the same answer from the same
+ * options, so a refused shape (BS on a node count that is not a power of two) is refused by all
+ * nodes at once, with no message exchanged and nobody left waiting.
+ */
+#ifndef DELTA_COMPOSE_H
+#define DELTA_COMPOSE_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "pixel.h"
+#include "region_map.h"
+#include "bbox.h"
+#include "pixel_queue.h"
+
+enum ComposeScheme {
+  SCHEME_BS = 0, /* §4.1 binary swap */
+  SCHEME_PP,     /* §4.2 parallel pipeline */
+  SCHEME_PPB,    /* §4.4 PP with a bounding box per portion */
+  SCHEME_DPF,    /* §4.5 direct pixel forwarding, coherent regions */
+  SCHEME_DPFL,   /* §4.6 DPF, scanlines interleaved in phase 1 */
+  SCHEME_DPFS,   /* §4.7 DPF overlapped with rendering */
+  SCHEME_DPFSL,  /* §4.7 DPFS, scanlines interleaved in phase 1 */
+  SCHEME_COUNT
+};
+
+const char* compose_scheme_name(int scheme);      /* "bs", "pp", ... */
+int compose_scheme_parse(const char* name);       /* SCHEME_*, or -1 */
+int compose_scheme_layout(int scheme);            /* REGION_* of its final regions */
+int compose_scheme_overlaps_rendering(int scheme); /* 1 for DPFS and DPFSL */
+
+#define COMPOSE_DEFAULT_BUFFER_BYTES 4096   /* §4.7: A- and B-type buffers of 4 KB */
+#define COMPOSE_DEFAULT_POLL_EVERY 30       /* §4.7: check for messages every n = 30 triangles */
+#define COMPOSE_DEFAULT_MESSAGE_BYTES 65536 /* DPF/DPFL: bound of one active-pixel message */
+#define COMPOSE_MAX_NODES 4096            /* fixed ring tables */
+#define COMPOSE_MIN_BUFFER_BYTES 64
+#define COMPOSE_MAX_BUFFER_BYTES (64 * 1024 * 1024)
+
+struct ComposeOptions {
+  int scheme;           /* SCHEME_* */
+  int width, height;    /* the screen */
+  int rows, cols;       /* the logical mesh; rows * cols == numnodes() */
+  int buffer_bytes;     /* DPFS/DPFSL: bytes of each A- and B-type buffer (--buffer-bytes) */
+  int poll_every;       /* DPFS/DPFSL: triangles between checks for messages (--poll-every) */
+  int message_bytes;    /* DPF/DPFL: bytes of one active-pixel message */
+  int audit;            /* 1: count pixels a node sends twice in one phase (tests) */
+};
+
+void compose_options_default(ComposeOptions* opt);
+
+/* Phases of the counters: phase 1 = y (columns; BS: all its stages), phase 2 = x (rows). */
+#define COMPOSE_PHASES 2
+
+/* Per frame and node; the simulated Delta charges time from these counts. */
+struct ComposeCounters {
+  int64_t active_pixels;          /* non-empty pixels of the local sub-image (DPFS: fragments) */
+  int64_t pixels_composed;        /* depth comparisons of received pixels with local ones */
+  int64_t bytes_packed;           /* bytes copied into message buffers */
+  int64_t bytes_unpacked;         /* bytes read out of received messages */
+  int64_t messages_sent[COMPOSE_PHASES];
+  int64_t bytes_sent[COMPOSE_PHASES];
+  int64_t pixels_sent[COMPOSE_PHASES];
+  int64_t messages_received[COMPOSE_PHASES];
+  int64_t duplicate_pixels[COMPOSE_PHASES]; /* audit only: positions sent twice in a phase */
+  int64_t polls;                  /* DPFS: checks for incoming messages while rendering */
+};
+
+void compose_counters_clear(ComposeCounters* c);
+void compose_counters_add(ComposeCounters* total, const ComposeCounters* part);
+
+/* One DPFS A- or B-type destination: a buffer being filled and one in flight. */
+struct DpfsOutBuffer {
+  PixelMsgBuffer fill;
+  PixelMsgBuffer flight;
+  long flight_mid;      /* message id of flight's isend, or -1 */
+  long node;            /* destination */
+};
+
+struct ComposeContext {
+  ComposeOptions opt;
+  int num_nodes, my_node, my_row, my_col;
+  RegionMap map;                /* final regions (compose_scheme_layout) */
+  int64_t screen_pixels;
+  /* scratch, sized once at setup */
+  pixel_t* recv_pixels;         /* BS/PP/PPB: one incoming portion */
+  pixel_t* send_pixels;         /* PPB: one outgoing packed portion */
+  int64_t portion_capacity;     /* pixels in each of those */
+  BBox* part_boxes;             /* PPB: bounding box per final part (num_nodes) */
+  PixelMsgBuffer msg_send[2];   /* DPF: outgoing active-pixel messages */
+  PixelMsgBuffer msg_recv[2];   /* DPF and DPFS: incoming */
+  uint8_t* remote_mask;         /* DPFS: 1 where the final owner is another node */
+  DpfsOutBuffer* dpfs_out_a;    /* DPFS: rows - 1 A-type buffers, indexed by mesh row */
+  DpfsOutBuffer* dpfs_out_b;    /* DPFS: cols - 1 B-type buffers, indexed by mesh column */
+  uint32_t* audit_stamp;        /* audit: per pixel, the last (frame, phase) it was sent in */
+  uint32_t audit_epoch;
+  ComposeCounters counters;     /* this frame (cleared by every compose_frame) */
+};
+
+/* 0, or -1 with a message naming the problem (scheme, shape, sizes). No communication. */
+int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, int my_node,
+                 char* err, size_t errlen);
+void compose_free(ComposeContext* ctx);
+
+/* Compose the frame held in zbuf (width * height pixels, a full local sub-image). Collective:
+ * every node calls it once per frame. After it returns this node's final region holds the
+ * composed image. DPFS/DPFSL given a full sub-image treat its remote pixels as the rendered
+ * fragments (the overlapped form is compose_dpfs_frame). */
+void compose_frame(ComposeContext* ctx, pixel_t* zbuf);
+
+/* The schemes (one file each). */
+void compose_bs(ComposeContext* ctx, pixel_t* zbuf);
+void compose_pp(ComposeContext* ctx, pixel_t* zbuf);
+void compose_ppb_prepare(ComposeContext* ctx, const pixel_t* zbuf); /* the bounding boxes */
+void compose_ppb(ComposeContext* ctx, pixel_t* zbuf);
+void compose_dpf(ComposeContext* ctx, pixel_t* zbuf); /* DPF and DPFL (the map differs) */
+
+/* DPFS/DPFSL (§4.7) overlapped with rendering. The caller's render_chunk renders items
+ * [first, first + count) into zbuf, handing every fragment at a remote_mask pixel to
+ * compose_dpfs_emit(ctx, pixel_index, key) instead of keeping it. compose_dpfs_frame calls it
+ * every poll_every items and checks for messages in between (the first while loop), then runs
+ * the second and third loops. *rend_end gets dclock() at the end of the first loop. */
+typedef void (*ComposeRenderChunk)(void* user, int64_t first, int64_t count, pixel_t* zbuf);
+void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
+                        ComposeRenderChunk render_chunk, void* user, double* rend_end);
+void compose_dpfs_emit(ComposeContext* ctx, uint32_t pixel_index, pixel_t key);
+
+/* The serial reference: out = the pixel-wise minimum of count sub-images. */
+void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels);
+
+/* Active (non-empty) pixels of an image. */
+int64_t compose_count_active(const pixel_t* zbuf, int64_t pixels);
+
+#endif

@@ -1,0 +1,171 @@
+/* compose_dpfs.cpp: §4.7 DPF with task scheduling between rendering and communication (DPFS)
+ * and its interleaved-scanline variant DPFSL (the region map differs, as DPF/DPFL).
+ *
+ * While rendering, a fragment at a pixel another node owns goes to one of r - 1 A-type buffers
+ * (its final owner is in another row: phase 1, along y, to the node of this column in that
+ * row) or c - 1 B-type buffers (same row, another column: phase 2, along x). A full buffer is
+ * sent at once with isend; every poll_every triangles the node checks for incoming messages
+ * with msgdone: an A-type message's pixels are Z-buffered when they are this node's, else
+ * unpacked into the B-type buffers; a B-type message's are all Z-buffered. Then the three loops
+ * of the §4.7 pseudo-code: flush the A-type buffers (last-message flag) in DPF's phase-1 order,
+ * take A-type messages until all r - 1 last ones came, flush the B-type buffers in phase-2
+ * order, take B-type messages until all c - 1 last ones came.
+ *
+ * Deadlock freedom: a node waiting for one of its sends keeps taking B-type messages (which
+ * only Z-buffer) and, unless it is waiting for a B-type send, A-type ones as well (which may
+ * fill B-type buffers). So B-type sends always complete, hence A-type ones do.
+ */
+#include "compose.h"
+#include "msg_types.h"
+#include "../nx_shim/nx.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+
+#define DPFS_RECV_A 0
+#define DPFS_RECV_B 1
+
+struct DpfsState {
+  pixel_t* zbuf;
+  long rmid[2];   /* posted A- and B-type receives, -1 when no more are expected */
+  int lasts[2];   /* last messages received of each type */
+  int expect[2];  /* r - 1 and c - 1 */
+};
+
+static DpfsState dpfs_state; /* one frame at a time per process */
+
+static void dpfs_send(ComposeContext* ctx, DpfsOutBuffer* o, int phase, int last);
+
+static void dpfs_post(ComposeContext* ctx, int kind) {
+  PixelMsgBuffer* b = &ctx->msg_recv[kind];
+  dpfs_state.rmid[kind] = irecv(kind == DPFS_RECV_A ? MSG_DPFS_A : MSG_DPFS_B, b->bytes, b->capacity);
+}
+
+static void dpfs_take(ComposeContext* ctx, int kind) {
+  PixelMsgBuffer* b = &ctx->msg_recv[kind];
+  long type = kind == DPFS_RECV_A ? MSG_DPFS_A : MSG_DPFS_B;
+  uint32_t n = pixel_msg_check(b->bytes, infocount(), ctx->screen_pixels, infonode(), type);
+  ComposeCounters* c = &ctx->counters;
+  c->messages_received[kind]++;
+  c->bytes_unpacked += (int64_t)n * sizeof(QueuedPixel);
+  const QueuedPixel* q = pmb_pixels(b);
+  const int me = ctx->my_node, cols = ctx->opt.cols;
+  pixel_t* zbuf = dpfs_state.zbuf;
+  for (uint32_t k = 0; k < n; k++) {
+    uint32_t t = q[k].pos;
+    int owner = ctx->map.owner[t];
+    pixel_t key = queued_key(&q[k]);
+    if (owner == me) {
+      zbuf[t] = pixel_min(zbuf[t], key);
+      c->pixels_composed++;
+    } else if (kind == DPFS_RECV_A && owner / cols == ctx->my_row) {
+      DpfsOutBuffer* o = &ctx->dpfs_out_b[owner % cols];
+      pmb_append(&o->fill, t, key);
+      c->bytes_packed += sizeof(QueuedPixel);
+      if (pmb_full(&o->fill)) dpfs_send(ctx, o, 1, 0);
+    } else {
+      fprintf(stderr, "compose: node %d got pixel %u (owner %d) in a %s-type message it cannot place\n",
+              me, t, owner, kind == DPFS_RECV_A ? "A" : "B");
+      exit(1);
+    }
+  }
+  if (pmb_header(b)->flags & PIXEL_MSG_LAST) dpfs_state.lasts[kind]++;
+  if (dpfs_state.lasts[kind] < dpfs_state.expect[kind]) dpfs_post(ctx, kind);
+  else dpfs_state.rmid[kind] = -1;
+}
+
+/* Takes what has arrived; A-type only when allowed (not while waiting for a B-type send). */
+static int dpfs_poll(ComposeContext* ctx, int take_a) {
+  int took = 0;
+  for (;;) {
+    int any = 0;
+    if (dpfs_state.rmid[DPFS_RECV_B] >= 0 && msgdone(dpfs_state.rmid[DPFS_RECV_B])) {
+      dpfs_take(ctx, DPFS_RECV_B);
+      any = 1;
+    }
+    if (take_a && dpfs_state.rmid[DPFS_RECV_A] >= 0 && msgdone(dpfs_state.rmid[DPFS_RECV_A])) {
+      dpfs_take(ctx, DPFS_RECV_A);
+      any = 1;
+    }
+    if (!any) return took;
+    took = 1;
+  }
+}
+
+static void dpfs_wait_flight(ComposeContext* ctx, DpfsOutBuffer* o, int phase) {
+  if (o->flight_mid < 0) return;
+  while (!msgdone(o->flight_mid)) dpfs_poll(ctx, phase == 0);
+  o->flight_mid = -1;
+}
+
+static void dpfs_send(ComposeContext* ctx, DpfsOutBuffer* o, int phase, int last) {
+  dpfs_wait_flight(ctx, o, phase);
+  if (last) pmb_header(&o->fill)->flags |= PIXEL_MSG_LAST;
+  PixelMsgBuffer tmp = o->flight;
+  o->flight = o->fill;
+  o->fill = tmp;
+  pmb_reset(&o->fill);
+  long bytes = pmb_message_bytes(&o->flight);
+  o->flight_mid = isend(phase == 0 ? MSG_DPFS_A : MSG_DPFS_B, o->flight.bytes, bytes, o->node, 0);
+  ComposeCounters* c = &ctx->counters;
+  c->messages_sent[phase]++;
+  c->bytes_sent[phase] += bytes;
+  c->pixels_sent[phase] += pmb_header(&o->flight)->count;
+}
+
+void compose_dpfs_emit(ComposeContext* ctx, uint32_t t, pixel_t key) {
+  const int owner = ctx->map.owner[t], cols = ctx->opt.cols;
+  const int orow = owner / cols;
+  ComposeCounters* c = &ctx->counters;
+  c->active_pixels++;
+  c->bytes_packed += sizeof(QueuedPixel);
+  if (orow != ctx->my_row) {
+    DpfsOutBuffer* o = &ctx->dpfs_out_a[orow];
+    pmb_append(&o->fill, t, key);
+    if (pmb_full(&o->fill)) dpfs_send(ctx, o, 0, 0);
+  } else {
+    DpfsOutBuffer* o = &ctx->dpfs_out_b[owner % cols];
+    pmb_append(&o->fill, t, key);
+    if (pmb_full(&o->fill)) dpfs_send(ctx, o, 1, 0);
+  }
+}
+
+void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
+                        ComposeRenderChunk render_chunk, void* user, double* rend_end) {
+  const int r = ctx->opt.rows, c = ctx->opt.cols;
+  const int i = ctx->my_row, jc = ctx->my_col;
+  dpfs_state.zbuf = zbuf;
+  dpfs_state.expect[DPFS_RECV_A] = r - 1;
+  dpfs_state.expect[DPFS_RECV_B] = c - 1;
+  dpfs_state.lasts[0] = dpfs_state.lasts[1] = 0;
+  dpfs_state.rmid[0] = dpfs_state.rmid[1] = -1;
+  for (int k = 0; k < r; k++)
+    if (k != i) pmb_reset(&ctx->dpfs_out_a[k].fill);
+  for (int k = 0; k < c; k++)
+    if (k != jc) pmb_reset(&ctx->dpfs_out_b[k].fill);
+  if (r > 1) dpfs_post(ctx, DPFS_RECV_A);
+  if (c > 1) dpfs_post(ctx, DPFS_RECV_B);
+
+  /* first loop: render, forwarding remote fragments, checking for messages in between */
+  const int64_t n = ctx->opt.poll_every;
+  for (int64_t first = 0; first < num_items; first += n) {
+    int64_t count = num_items - first < n ? num_items - first : n;
+    render_chunk(user, first, count, zbuf);
+    ctx->counters.polls++;
+    dpfs_poll(ctx, 1);
+  }
+  *rend_end = dclock();
+
+  /* flush the A-type buffers in the order of DPF's phase 1, then the second loop */
+  for (int j = 1; j < r; j++) dpfs_send(ctx, &ctx->dpfs_out_a[(i + j) % r], 0, 1);
+  while (dpfs_state.rmid[DPFS_RECV_A] >= 0) dpfs_poll(ctx, 1);
+
+  /* flush the B-type buffers in the order of phase 2, then the third loop */
+  for (int j = 1; j < c; j++) dpfs_send(ctx, &ctx->dpfs_out_b[(jc + j) % c], 1, 1);
+  while (dpfs_state.rmid[DPFS_RECV_B] >= 0) dpfs_poll(ctx, 0);
+
+  for (int k = 0; k < r; k++)
+    if (k != i) dpfs_wait_flight(ctx, &ctx->dpfs_out_a[k], 0);
+  for (int k = 0; k < c; k++)
+    if (k != jc) dpfs_wait_flight(ctx, &ctx->dpfs_out_b[k], 1);
+}

@@ -1,0 +1,22 @@
+/* msg_types.h: NX message types of the sort-last parts (distribution §3.1, composition §4,
+ * gather §5). One block of 10,000 per purpose; the offset inside a block tells the step (or the
+ * sending column/row where a receiver must tell senders apart). The nx_shim's and the
+ * renderer's own types stay below 1,000,000; these are all ordinary NX types (< 2^30). */
+#ifndef DELTA_MSG_TYPES_H
+#define DELTA_MSG_TYPES_H
+
+#define MSG_COMPOSE_BASE 1000000L
+#define MSG_BS_STAGE (MSG_COMPOSE_BASE + 0 * 10000L)       /* + stage */
+#define MSG_PP_PHASE1 (MSG_COMPOSE_BASE + 1 * 10000L)      /* + step (PP and PPB) */
+#define MSG_PP_PHASE2 (MSG_COMPOSE_BASE + 2 * 10000L)      /* + step */
+#define MSG_DPF_PHASE1 (MSG_COMPOSE_BASE + 3 * 10000L)     /* + step */
+#define MSG_DPF_PHASE2 (MSG_COMPOSE_BASE + 4 * 10000L)     /* + step */
+#define MSG_DPFS_A (MSG_COMPOSE_BASE + 5 * 10000L)         /* A-type: phase 1, along y */
+#define MSG_DPFS_B (MSG_COMPOSE_BASE + 6 * 10000L)         /* B-type: phase 2, along x */
+#define MSG_GATHER_X (MSG_COMPOSE_BASE + 7 * 10000L)       /* + sender's column */
+#define MSG_GATHER_Y (MSG_COMPOSE_BASE + 8 * 10000L)       /* + sender's row */
+#define MSG_DIST_HEADER (MSG_COMPOSE_BASE + 9 * 10000L)    /* scene header and triangle count */
+#define MSG_DIST_DATA (MSG_COMPOSE_BASE + 9 * 10000L + 1)  /* a small group of triangles */
+#define MSG_DIST_ABORT (MSG_COMPOSE_BASE + 9 * 10000L + 2) /* node 0 failed while reading */
+
+#endif

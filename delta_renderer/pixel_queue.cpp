@@ -1,0 +1,58 @@
+/* pixel_queue.cpp: fixed-capacity active-pixel messages (§4.5, §4.7). */
+#include "pixel_queue.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+int pmb_alloc(PixelMsgBuffer* b, int32_t capacity_bytes) {
+  memset(b, 0, sizeof *b);
+  if (capacity_bytes < (int32_t)(sizeof(PixelMsgHeader) + sizeof(QueuedPixel))) return -1;
+  b->max_count = (int32_t)((capacity_bytes - sizeof(PixelMsgHeader)) / sizeof(QueuedPixel));
+  b->capacity = (int32_t)(sizeof(PixelMsgHeader) + (size_t)b->max_count * sizeof(QueuedPixel));
+  b->bytes = (unsigned char*)malloc((size_t)b->capacity);
+  if (!b->bytes) return -1;
+  pmb_reset(b);
+  return 0;
+}
+
+void pmb_free(PixelMsgBuffer* b) {
+  free(b->bytes);
+  memset(b, 0, sizeof *b);
+}
+
+uint32_t pixel_msg_check(const void* msg, long bytes, int64_t screen_pixels, long node, long type) {
+  PixelMsgHeader h;
+  if (bytes < (long)sizeof h) {
+    fprintf(stderr, "compose: message type %ld from node %ld is %ld bytes, shorter than its header\n",
+            type, node, bytes);
+    exit(1);
+  }
+  memcpy(&h, msg, sizeof h);
+  if ((long)(sizeof h + (size_t)h.count * sizeof(QueuedPixel)) != bytes) {
+    fprintf(stderr, "compose: message type %ld from node %ld: %u pixels do not fill its %ld bytes\n",
+            type, node, h.count, bytes);
+    exit(1);
+  }
+  const QueuedPixel* q = (const QueuedPixel*)((const unsigned char*)msg + sizeof h);
+  for (uint32_t k = 0; k < h.count; k++) {
+    if ((int64_t)q[k].pos >= screen_pixels) {
+      fprintf(stderr, "compose: message type %ld from node %ld: pixel %u at index %u is off screen\n",
+              type, node, k, q[k].pos);
+      exit(1);
+    }
+  }
+  return h.count;
+}
+
+int64_t pixel_msg_compose(pixel_t* zbuf, const void* msg) {
+  PixelMsgHeader h;
+  memcpy(&h, msg, sizeof h);
+  const QueuedPixel* q = (const QueuedPixel*)((const unsigned char*)msg + sizeof h);
+  for (uint32_t k = 0; k < h.count; k++) {
+    pixel_t key = queued_key(&q[k]);
+    pixel_t* dst = zbuf + q[k].pos;
+    *dst = pixel_min(*dst, key);
+  }
+  return h.count;
+}

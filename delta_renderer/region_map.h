@@ -1,0 +1,68 @@
+/* region_map.h: which node owns which pixels of the final image (§4.1, §4.2, §4.6).
+ *
+ * Layouts:
+ *  - REGION_COHERENT (PP, PPB, DPF, DPFS; §4.2): phase 1 splits the screen's pixel indices into
+ *    r consecutive portions of Z/r, portion i for mesh row i; phase 2 splits portion i into c
+ *    consecutive parts of Z/N, part j for node (i, j).
+ *  - REGION_INTERLEAVED (DPFL, DPFSL; §4.6): phase 1 gives scanline y to mesh row y mod r; the
+ *    scanlines of row i, taken in order, are split into c consecutive parts (only phase 1 is
+ *    interleaved: the paper found two-phase interleaving no better).
+ *  - REGION_HALVING (BS; §4.1): stage s halves the current range, the node whose bit s is 0
+ *    keeping the lower half, so node n ends with 1/N of the screen.
+ * Uneven splits use floor(k * P / parts) as the start of part k.
+ *
+ * Besides the owner of each pixel, the map lists runs [begin, end) of consecutive pixel indices
+ * per node (its final region) and per mesh row (the union of its nodes' regions: the phase-1
+ * region of each node in that row for the two-phase layouts, and what the gather's second
+ * step carries for any layout).
+ */
+#ifndef DELTA_REGION_MAP_H
+#define DELTA_REGION_MAP_H
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "pixel.h"
+
+enum RegionLayout { REGION_COHERENT = 0, REGION_INTERLEAVED = 1, REGION_HALVING = 2 };
+
+struct PixelRun {
+  int32_t begin, end; /* pixel indices, end exclusive */
+};
+
+struct RunSet {
+  int32_t first;  /* index of its first run */
+  int32_t count;  /* runs */
+  int64_t pixels; /* total pixels of its runs */
+};
+
+struct RegionMap {
+  int layout;
+  int width, height, rows, cols;
+  int32_t* owner;       /* width * height: final owner node of each pixel */
+  PixelRun* node_runs;  /* runs of every node, node 0's first */
+  RunSet* node_sets;    /* rows * cols */
+  PixelRun* row_runs;   /* runs of every mesh row, row 0's first */
+  RunSet* row_sets;     /* rows */
+};
+
+/* 0, or -1 with a message (sizes, shape, BS's power of two, no memory). */
+int region_map_build(RegionMap* map, int layout, int width, int height, int rows, int cols,
+                     char* err, size_t errlen);
+void region_map_free(RegionMap* map);
+
+static inline const PixelRun* region_node_runs(const RegionMap* m, int node) {
+  return m->node_runs + m->node_sets[node].first;
+}
+static inline const PixelRun* region_row_runs(const RegionMap* m, int row) {
+  return m->row_runs + m->row_sets[row].first;
+}
+
+/* Copy the pixels of runs into out, packed in run order; returns the pixels copied. */
+int64_t region_pack(const pixel_t* zbuf, const PixelRun* runs, int32_t count, pixel_t* out);
+/* Write packed pixels back at the positions of runs (a plain copy: the gather). */
+int64_t region_unpack_copy(pixel_t* zbuf, const PixelRun* runs, int32_t count, const pixel_t* in);
+/* Depth-composite packed pixels into the positions of runs (pixel_min). */
+int64_t region_unpack_min(pixel_t* zbuf, const PixelRun* runs, int32_t count, const pixel_t* in);
+
+#endif

@@ -1,0 +1,193 @@
+/* compose_contract.cpp: the composition contract (compose.h) under mpirun, every scheme on every
+ * mesh shape of the node count it is started with.
+ *
+ * For each shape r x c of numnodes(), scheme, screen size and kind of synthetic sub-image, two
+ * frames through one context: each node's final region must equal the serial minimum of all
+ * sub-images (every node redraws them all), and after the gather node 0's whole image must.
+ * The counts of the issue are checked on every node: PP sends exactly Z - |row portion| pixels
+ * in phase 1 and |row portion| - |own part| in phase 2 ((r-1)Z/r and (c-1)Z/N when they divide),
+ * PPB never more than PP in either phase, DPF/DPFL phase 1 exactly the active pixels outside the
+ * node's phase-1 region, and no pixel twice in a phase. BS on a node count that is not a power
+ * of two must be refused by every node with a message saying so.
+ *
+ *   mpirun -np N compose_contract [--big]   (--big adds 512 x 512 screens)
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "compose.h"
+#include "gather.h"
+#include "nx.h"
+#include "synth.h"
+
+static int g_failures = 0;
+static int g_cases = 0;
+
+#define CHECK(cond, ...)                                        \
+  do {                                                          \
+    if (!(cond)) {                                              \
+      if (g_failures < 20) {                                    \
+        fprintf(stderr, "FAIL node %ld [%s] ", mynode(), label); \
+        fprintf(stderr, __VA_ARGS__);                           \
+        fprintf(stderr, "\n");                                  \
+      }                                                         \
+      g_failures++;                                             \
+    }                                                           \
+  } while (0)
+
+struct ChunkUser {
+  const SynthImage* img;
+  int node;
+  ComposeContext* ctx;
+};
+
+static void fake_render_chunk(void* user, int64_t first, int64_t count, pixel_t* zbuf) {
+  ChunkUser* u = (ChunkUser*)user;
+  synth_draw(u->img, u->node, first, count, zbuf, u->ctx);
+}
+
+static void run_case(int rows, int cols, int scheme, int width, int height, int kind,
+                     int overlapped, int buffer_bytes, int message_bytes) {
+  const int n_nodes = (int)numnodes(), me = (int)mynode();
+  char label[160];
+  snprintf(label, sizeof label, "np %d mesh %dx%d %s %dx%d %s%s buf %d msg %d", n_nodes, rows, cols,
+           compose_scheme_name(scheme), width, height, synth_kind_name(kind),
+           overlapped ? " overlapped" : "", buffer_bytes, message_bytes);
+  g_cases++;
+  ComposeOptions opt;
+  compose_options_default(&opt);
+  opt.scheme = scheme;
+  opt.width = width;
+  opt.height = height;
+  opt.rows = rows;
+  opt.cols = cols;
+  opt.buffer_bytes = buffer_bytes;
+  opt.message_bytes = message_bytes;
+  opt.poll_every = 3;
+  opt.audit = 1;
+  ComposeContext ctx;
+  char err[256];
+  int rc = compose_init(&ctx, &opt, n_nodes, me, err, sizeof err);
+  const int pow2 = (n_nodes & (n_nodes - 1)) == 0;
+  if (scheme == SCHEME_BS && !pow2) {
+    CHECK(rc != 0, "BS accepted %d nodes", n_nodes);
+    CHECK(rc != 0 && strstr(err, "power-of-two") != NULL, "refusal does not say why: %s", err);
+    if (rc == 0) compose_free(&ctx);
+    return;
+  }
+  CHECK(rc == 0, "compose_init: %s", err);
+  if (rc != 0) return;
+  GatherContext gather;
+  rc = gather_init(&gather, &ctx.map, err, sizeof err);
+  CHECK(rc == 0, "gather_init: %s", err);
+  const int64_t z = (int64_t)width * height;
+  pixel_t* zbuf = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
+  pixel_t* ref = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
+  for (int frame = 0; frame < 2; frame++) {
+    SynthImage img = {kind, (uint32_t)(1000 * frame + 17 * kind + width), width, height, n_nodes};
+    for (int64_t t = 0; t < z; t++) ref[t] = zbuf[t] = PIXEL_EMPTY;
+    for (int n = 0; n < n_nodes; n++) synth_draw(&img, n, 0, synth_items(&img, n), ref, NULL);
+    int64_t active_outside_row = 0;
+    if (!overlapped) {
+      synth_draw(&img, me, 0, synth_items(&img, me), zbuf, NULL);
+      for (int64_t t = 0; t < z; t++)
+        if (zbuf[t] != PIXEL_EMPTY && ctx.map.owner[t] / cols != ctx.my_row) active_outside_row++;
+    }
+    gsync();
+    if (overlapped) {
+      ChunkUser u = {&img, me, &ctx};
+      double rend_end;
+      compose_counters_clear(&ctx.counters);
+      compose_dpfs_frame(&ctx, zbuf, synth_items(&img, me), fake_render_chunk, &u, &rend_end);
+    } else {
+      compose_frame(&ctx, zbuf);
+    }
+    /* the contract: this node's final region is composed */
+    const RunSet* own = &ctx.map.node_sets[me];
+    const PixelRun* runs = region_node_runs(&ctx.map, me);
+    int64_t wrong = 0, first_wrong = -1;
+    for (int32_t k = 0; k < own->count; k++)
+      for (int32_t t = runs[k].begin; t < runs[k].end; t++)
+        if (zbuf[t] != ref[t]) {
+          if (first_wrong < 0) first_wrong = t;
+          wrong++;
+        }
+    CHECK(wrong == 0, "frame %d: %lld pixels of the final region differ (first at %lld)", frame,
+          (long long)wrong, (long long)first_wrong);
+    /* the counts */
+    const ComposeCounters* cn = &ctx.counters;
+    const int64_t row_px = ctx.map.row_sets[ctx.my_row].pixels;
+    const int64_t own_px = own->pixels;
+    const int64_t pp1 = z - row_px, pp2 = row_px - own_px;
+    if (scheme == SCHEME_PP) {
+      CHECK(cn->pixels_sent[0] == pp1, "PP phase 1 sent %lld, expected %lld", (long long)cn->pixels_sent[0], (long long)pp1);
+      CHECK(cn->pixels_sent[1] == pp2, "PP phase 2 sent %lld, expected %lld", (long long)cn->pixels_sent[1], (long long)pp2);
+      if (z % n_nodes == 0)
+        CHECK(cn->pixels_sent[0] + cn->pixels_sent[1] == (rows - 1) * (z / rows) + (cols - 1) * (z / n_nodes),
+              "PP sent %lld, not (r-1)Z/r + (c-1)Z/N", (long long)(cn->pixels_sent[0] + cn->pixels_sent[1]));
+      CHECK(cn->messages_sent[0] == rows - 1 && cn->messages_sent[1] == cols - 1,
+            "PP took %lld + %lld steps", (long long)cn->messages_sent[0], (long long)cn->messages_sent[1]);
+    }
+    if (scheme == SCHEME_PPB) {
+      CHECK(cn->pixels_sent[0] <= pp1, "PPB phase 1 sent %lld > PP's %lld", (long long)cn->pixels_sent[0], (long long)pp1);
+      CHECK(cn->pixels_sent[1] <= pp2, "PPB phase 2 sent %lld > PP's %lld", (long long)cn->pixels_sent[1], (long long)pp2);
+      if (kind == SYNTH_EMPTY) CHECK(cn->pixels_sent[0] + cn->pixels_sent[1] == 0, "PPB sent pixels of an empty frame");
+    }
+    if (scheme == SCHEME_BS)
+      CHECK(cn->pixels_sent[0] == z - own_px, "BS sent %lld, expected %lld", (long long)cn->pixels_sent[0], (long long)(z - own_px));
+    if (scheme == SCHEME_DPF || scheme == SCHEME_DPFL)
+      CHECK(cn->pixels_sent[0] == active_outside_row, "DPF phase 1 sent %lld, active outside the phase-1 region %lld",
+            (long long)cn->pixels_sent[0], (long long)active_outside_row);
+    CHECK(cn->duplicate_pixels[0] == 0 && cn->duplicate_pixels[1] == 0, "pixels sent twice in a phase: %lld, %lld",
+          (long long)cn->duplicate_pixels[0], (long long)cn->duplicate_pixels[1]);
+    if (kind == SYNTH_EMPTY && scheme >= SCHEME_DPF)
+      CHECK(cn->pixels_sent[0] + cn->pixels_sent[1] == 0, "a sparse scheme sent pixels of an empty frame");
+    /* the gather */
+    gather_to_node0(&gather, &ctx.map, me, zbuf);
+    if (me == 0) {
+      int64_t bad = 0;
+      for (int64_t t = 0; t < z; t++) bad += zbuf[t] != ref[t];
+      CHECK(bad == 0, "frame %d: gathered image differs in %lld pixels", frame, (long long)bad);
+    }
+  }
+  free(zbuf);
+  free(ref);
+  gather_free(&gather);
+  compose_free(&ctx);
+}
+
+int main(int argc, char** argv) {
+  nx_init(&argc, &argv);
+  int big = argc > 1 && strcmp(argv[1], "--big") == 0;
+  const int n_nodes = (int)numnodes();
+  struct { int w, h; } sizes[] = {{64, 64}, {37, 29}, {512, 512}};
+  const int num_sizes = big ? 3 : 2;
+  for (int rows = 1; rows <= n_nodes; rows++) {
+    if (n_nodes % rows) continue;
+    const int cols = n_nodes / rows;
+    for (int scheme = 0; scheme < SCHEME_COUNT; scheme++) {
+      for (int sz = 0; sz < num_sizes; sz++) {
+        for (int kind = 0; kind < SYNTH_KINDS; kind++) {
+          if (sz == 2 && kind != SYNTH_COVER38 && kind != SYNTH_FULL) continue;
+          const int w = sizes[sz].w, h = sizes[sz].h;
+          run_case(rows, cols, scheme, w, h, kind, 0, COMPOSE_DEFAULT_BUFFER_BYTES,
+                   COMPOSE_DEFAULT_MESSAGE_BYTES);
+          if (scheme == SCHEME_BS && (n_nodes & (n_nodes - 1)) != 0) break; /* refused once is enough */
+          if (compose_scheme_overlaps_rendering(scheme)) {
+            run_case(rows, cols, scheme, w, h, kind, 1, COMPOSE_DEFAULT_BUFFER_BYTES, COMPOSE_DEFAULT_MESSAGE_BYTES);
+            if (sz == 0) run_case(rows, cols, scheme, w, h, kind, 1, 64, COMPOSE_DEFAULT_MESSAGE_BYTES);
+          }
+          if ((scheme == SCHEME_DPF || scheme == SCHEME_DPFL) && sz == 0)
+            run_case(rows, cols, scheme, w, h, kind, 0, COMPOSE_DEFAULT_BUFFER_BYTES, 64);
+        }
+        if (scheme == SCHEME_BS && (n_nodes & (n_nodes - 1)) != 0) break;
+      }
+    }
+  }
+  long f[1] = {g_failures}, work[1];
+  gisum(f, 1, work);
+  if (mynode() == 0)
+    printf("compose_contract: %d nodes, %d cases per node, %ld failures\n", n_nodes, g_cases, f[0]);
+  return f[0] ? 1 : 0;
+}

@@ -1,0 +1,233 @@
+/* compose_units.cpp: the pure parts of the composition, on one process: region maps (coherent,
+ * interleaved, halving), bounding boxes and packed strips, active-pixel message buffers, the
+ * scheme table. Exits non-zero on the first group with a failure. */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "bbox.h"
+#include "compose.h"
+#include "pixel_queue.h"
+#include "region_map.h"
+
+static int failures = 0;
+#define CHECK(cond, ...)                            \
+  do {                                              \
+    if (!(cond)) {                                  \
+      if (failures < 30) {                          \
+        fprintf(stderr, "FAIL %s:%d: ", __FILE__, __LINE__); \
+        fprintf(stderr, __VA_ARGS__);               \
+        fprintf(stderr, "\n");                      \
+      }                                             \
+      failures++;                                   \
+    }                                               \
+  } while (0)
+
+static uint32_t rng_state = 12345;
+static uint32_t rng(void) {
+  rng_state = rng_state * 1664525u + 1013904223u;
+  return rng_state >> 8;
+}
+
+/* Every pixel in exactly one node's runs, that node its owner; row runs the union by row. */
+static void check_map_structure(const RegionMap* m, const char* what) {
+  const int64_t z = (int64_t)m->width * m->height;
+  const int nodes = m->rows * m->cols;
+  int* seen = (int*)calloc((size_t)z, sizeof(int));
+  int* seen_row = (int*)calloc((size_t)z, sizeof(int));
+  for (int n = 0; n < nodes; n++) {
+    const RunSet* s = &m->node_sets[n];
+    int64_t px = 0;
+    for (int32_t k = 0; k < s->count; k++) {
+      const PixelRun* r = region_node_runs(m, n) + k;
+      CHECK(r->begin < r->end, "%s: empty run of node %d", what, n);
+      if (k > 0) CHECK(r->begin > (r - 1)->end, "%s: node %d runs touch or overlap", what, n);
+      for (int32_t t = r->begin; t < r->end; t++) {
+        seen[t]++;
+        CHECK(m->owner[t] == n, "%s: pixel %d in node %d's runs, owner %d", what, t, n, m->owner[t]);
+      }
+      px += r->end - r->begin;
+    }
+    CHECK(px == s->pixels, "%s: node %d pixels %lld vs runs %lld", what, n, (long long)s->pixels, (long long)px);
+  }
+  for (int i = 0; i < m->rows; i++) {
+    const RunSet* s = &m->row_sets[i];
+    for (int32_t k = 0; k < s->count; k++) {
+      const PixelRun* r = region_row_runs(m, i) + k;
+      for (int32_t t = r->begin; t < r->end; t++) {
+        seen_row[t]++;
+        CHECK(m->owner[t] / m->cols == i, "%s: pixel %d in row %d's runs, owner %d", what, t, i, m->owner[t]);
+      }
+    }
+  }
+  for (int64_t t = 0; t < z; t++) {
+    CHECK(seen[t] == 1, "%s: pixel %lld in %d node regions", what, (long long)t, seen[t]);
+    CHECK(seen_row[t] == 1, "%s: pixel %lld in %d row regions", what, (long long)t, seen_row[t]);
+    if (seen[t] != 1 || seen_row[t] != 1) break;
+  }
+  free(seen);
+  free(seen_row);
+}
+
+static void test_maps(void) {
+  int sizes[][2] = {{64, 64}, {37, 29}, {512, 512}, {3, 2}, {1, 1}, {5, 7}};
+  int shapes[][2] = {{1, 1}, {1, 2}, {2, 1}, {2, 2}, {1, 6}, {2, 3}, {3, 2}, {6, 1}, {4, 2}, {16, 32}};
+  for (auto& sz : sizes)
+    for (auto& sh : shapes)
+      for (int layout = 0; layout < 3; layout++) {
+        const int w = sz[0], h = sz[1], r = sh[0], c = sh[1], n = r * c;
+        RegionMap m;
+        char err[200], what[100];
+        snprintf(what, sizeof what, "layout %d %dx%d mesh %dx%d", layout, w, h, r, c);
+        int rc = region_map_build(&m, layout, w, h, r, c, err, sizeof err);
+        if (layout == REGION_HALVING && (n & (n - 1))) {
+          CHECK(rc != 0 && strstr(err, "power-of-two"), "%s: halving accepted or unclear: %s", what, err);
+          continue;
+        }
+        CHECK(rc == 0, "%s: %s", what, err);
+        if (rc) continue;
+        if ((int64_t)w * h <= 64 * 64 || n <= 8) check_map_structure(&m, what);
+        const int64_t z = (int64_t)w * h;
+        if (layout == REGION_COHERENT) {
+          /* portions Z/r, parts Z/N, each one run; phase 2 inside phase 1 */
+          for (int i = 0; i < r; i++) {
+            int64_t expect = (i + 1) * z / r - i * z / r;
+            CHECK(m.row_sets[i].pixels == expect, "%s: row %d has %lld, expected %lld", what, i,
+                  (long long)m.row_sets[i].pixels, (long long)expect);
+            CHECK(m.row_sets[i].count <= 1, "%s: coherent row %d in %d runs", what, i, m.row_sets[i].count);
+          }
+          if (z % n == 0 && z % r == 0)
+            for (int k = 0; k < n; k++) CHECK(m.node_sets[k].pixels == z / n, "%s: node %d has %lld", what, k, (long long)m.node_sets[k].pixels);
+        } else if (layout == REGION_INTERLEAVED) {
+          for (int y = 0; y < h; y++)
+            CHECK(m.owner[(int64_t)y * w] / c == y % r, "%s: line %d not in row %d", what, y, y % r);
+          /* parts of a row within one pixel-line's worth of each other */
+          for (int i = 0; i < r; i++) {
+            int64_t lo = z, hi = 0;
+            for (int j = 0; j < c; j++) {
+              int64_t p = m.node_sets[i * c + j].pixels;
+              if (p < lo) lo = p;
+              if (p > hi) hi = p;
+            }
+            CHECK(hi - lo <= 1, "%s: row %d parts range %lld..%lld", what, i, (long long)lo, (long long)hi);
+          }
+        } else {
+          for (int k = 0; k < n; k++) {
+            CHECK(m.node_sets[k].count <= 1, "%s: halving node %d in %d runs", what, k, m.node_sets[k].count);
+            CHECK(m.node_sets[k].pixels >= z / n - 1 && m.node_sets[k].pixels <= z / n + 1,
+                  "%s: halving node %d has %lld", what, k, (long long)m.node_sets[k].pixels);
+          }
+        }
+        region_map_free(&m);
+      }
+  RegionMap m;
+  char err[200];
+  CHECK(region_map_build(&m, REGION_COHERENT, 0, 10, 1, 1, err, sizeof err) != 0, "0-wide screen accepted");
+  CHECK(region_map_build(&m, REGION_COHERENT, 10, 10, 0, 1, err, sizeof err) != 0, "0-row mesh accepted");
+}
+
+static void test_bbox(void) {
+  const int w = 37, h = 29;
+  const int64_t z = (int64_t)w * h;
+  RegionMap m;
+  char err[200];
+  for (int layout = 0; layout < 2; layout++) {
+    CHECK(region_map_build(&m, layout, w, h, 3, 2, err, sizeof err) == 0, "%s", err);
+    pixel_t* img = (pixel_t*)malloc(z * sizeof(pixel_t));
+    pixel_t* dst = (pixel_t*)malloc(z * sizeof(pixel_t));
+    pixel_t* packed = (pixel_t*)malloc(z * sizeof(pixel_t));
+    for (int trial = 0; trial < 50; trial++) {
+      int density = trial % 5; /* 0 = empty */
+      for (int64_t t = 0; t < z; t++) {
+        img[t] = (density && (int)(rng() % 100) < density * 3) ? pixel_make((rng() % 1000) / 1001.0f, rng()) : PIXEL_EMPTY;
+        dst[t] = (rng() % 3 == 0) ? pixel_make((rng() % 1000) / 1001.0f, rng()) : PIXEL_EMPTY;
+      }
+      BBox boxes[6];
+      bbox_scan_parts(img, &m, boxes);
+      for (int n = 0; n < 6; n++) {
+        /* brute-force box */
+        BBox b = bbox_empty();
+        for (int64_t t = 0; t < z; t++)
+          if (m.owner[t] == n && img[t] != PIXEL_EMPTY) {
+            BBox p = {(int32_t)(t % w), (int32_t)(t / w), (int32_t)(t % w), (int32_t)(t / w)};
+            b = bbox_hull(b, p);
+          }
+        CHECK(memcmp(&b, &boxes[n], sizeof b) == 0 || (bbox_is_empty(b) && bbox_is_empty(boxes[n])),
+              "layout %d trial %d node %d: box (%d,%d)-(%d,%d) vs (%d,%d)-(%d,%d)", layout, trial, n, boxes[n].x0,
+              boxes[n].y0, boxes[n].x1, boxes[n].y1, b.x0, b.y0, b.x1, b.y1);
+        const PixelRun* runs = region_node_runs(&m, n);
+        int32_t count = m.node_sets[n].count;
+        int64_t np = bbox_strip_pixels(runs, count, w, boxes[n]);
+        CHECK(np <= m.node_sets[n].pixels, "strips bigger than the part");
+        int64_t packed_n = bbox_pack_strips(img, runs, count, w, boxes[n], packed);
+        CHECK(packed_n == np, "packed %lld, counted %lld", (long long)packed_n, (long long)np);
+        /* every active pixel of the part is inside the strips: unpacking reproduces min */
+        pixel_t* want = (pixel_t*)malloc(z * sizeof(pixel_t));
+        memcpy(want, dst, z * sizeof(pixel_t));
+        for (int64_t t = 0; t < z; t++)
+          if (m.owner[t] == n) want[t] = pixel_min(want[t], img[t]);
+        int64_t un = bbox_unpack_strips_min(dst, runs, count, w, boxes[n], packed);
+        CHECK(un == np, "unpacked %lld of %lld", (long long)un, (long long)np);
+        for (int64_t t = 0; t < z; t++)
+          if (m.owner[t] == n) CHECK(dst[t] == want[t], "strip round trip wrong at %lld", (long long)t);
+        free(want);
+      }
+    }
+    free(img);
+    free(dst);
+    free(packed);
+    region_map_free(&m);
+  }
+}
+
+static void test_pixel_queue(void) {
+  PixelMsgBuffer b;
+  CHECK(pmb_alloc(&b, 8) != 0, "a buffer without room for a pixel was accepted");
+  CHECK(pmb_alloc(&b, 4096) == 0, "alloc 4096");
+  CHECK(b.max_count == (4096 - 8) / 12, "max_count %d", b.max_count);
+  CHECK(!pmb_full(&b) && pmb_message_bytes(&b) == 8, "fresh buffer");
+  for (int k = 0; k < b.max_count; k++) pmb_append(&b, (uint32_t)k, pixel_make(0.5f, (uint32_t)k));
+  CHECK(pmb_full(&b), "full after max_count");
+  CHECK(pmb_message_bytes(&b) == 8 + 12L * b.max_count, "bytes %ld", pmb_message_bytes(&b));
+  CHECK(pixel_msg_check(b.bytes, pmb_message_bytes(&b), 1 << 20, 1, 1) == (uint32_t)b.max_count, "check");
+  pixel_t* img = (pixel_t*)malloc(sizeof(pixel_t) * b.max_count);
+  for (int k = 0; k < b.max_count; k++) img[k] = k % 2 ? PIXEL_EMPTY : pixel_make(0.25f, 7);
+  CHECK(pixel_msg_compose(img, b.bytes) == b.max_count, "composed count");
+  for (int k = 0; k < b.max_count; k++)
+    CHECK(img[k] == (k % 2 ? pixel_make(0.5f, (uint32_t)k) : pixel_make(0.25f, 7)), "compose at %d", k);
+  free(img);
+  pmb_free(&b);
+}
+
+static void test_schemes(void) {
+  for (int s = 0; s < SCHEME_COUNT; s++)
+    CHECK(compose_scheme_parse(compose_scheme_name(s)) == s, "scheme %d round trip", s);
+  CHECK(compose_scheme_parse("dpfx") == -1, "unknown scheme parsed");
+  CHECK(compose_scheme_layout(SCHEME_DPFL) == REGION_INTERLEAVED && compose_scheme_layout(SCHEME_DPFSL) == REGION_INTERLEAVED,
+        "the L schemes interleave");
+  CHECK(compose_scheme_layout(SCHEME_BS) == REGION_HALVING, "BS halves");
+  ComposeOptions o;
+  compose_options_default(&o);
+  CHECK(o.buffer_bytes == 4096 && o.poll_every == 30, "§4.7 defaults");
+  ComposeContext ctx;
+  char err[256];
+  o.scheme = SCHEME_BS;
+  o.rows = 2;
+  o.cols = 3;
+  CHECK(compose_init(&ctx, &o, 6, 0, err, sizeof err) != 0 && strstr(err, "power-of-two"), "BS on 6: %s", err);
+  o.scheme = SCHEME_PP;
+  CHECK(compose_init(&ctx, &o, 8, 0, err, sizeof err) != 0 && strstr(err, "does not fit"), "2x3 on 8: %s", err);
+  o.poll_every = 0;
+  o.rows = 1;
+  o.cols = 1;
+  CHECK(compose_init(&ctx, &o, 1, 0, err, sizeof err) != 0, "poll-every 0 accepted");
+}
+
+int main() {
+  test_maps();
+  test_bbox();
+  test_pixel_queue();
+  test_schemes();
+  printf("compose_units: %d failures\n", failures);
+  return failures ? 1 : 0;
+}
