@@ -73,7 +73,7 @@ static int read_numbers(NffParser* p, double* out, int count, const char* what) 
     char* t = next_token(p);
     if (!t)
       return spd_fail(p->err, p->errlen, "%s:%d: file ends inside '%s' (expected %d numbers, got %d)",
-                      p->path, p->line, what, count, i);
+                      p->path, p->token_line, what, count, i);
     char* end;
     errno = 0;
     out[i] = strtod(t, &end);

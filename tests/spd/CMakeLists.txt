@@ -14,3 +14,42 @@ spd_add_test(reference ${SPD_TEST_DATA})
 spd_add_test(winding)
 file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 spd_add_test(roundtrip ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+spd_add_test(badinput ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+
+# The programs: exit codes, messages, no output on failure, determinism at the default sizes.
+set(SPD_CLI ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake)
+set(SPD_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+function(spd_cli_test name mode regex)
+  cmake_parse_arguments(C "" "ABSENT" "CMD" ${ARGN})
+  string(REPLACE ";" "|" cmd "${C_CMD}")
+  add_test(NAME spd.cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DMODE=${mode} "-DCMD=${cmd}" "-DREGEX=${regex}"
+                   -DABSENT=${C_ABSENT} -P ${SPD_CLI})
+  set_tests_properties(spd.cli.${name} PROPERTIES TIMEOUT 120 LABELS spd)
+endfunction()
+spd_cli_test(list pass "mountain +default size factor +9 .*524288"
+             CMD $<TARGET_FILE:spdgen> --list)
+spd_cli_test(count pass "^235200\n$" CMD $<TARGET_FILE:spdgen> lattice --count)
+spd_cli_test(unknown_scene fail "unknown scene 'cube'" ABSENT ${SPD_TMP}/cube.tri
+             CMD $<TARGET_FILE:spdgen> cube -o ${SPD_TMP}/cube.tri)
+spd_cli_test(size_factor fail "mountain: size factor 12 out of range 1..11" ABSENT ${SPD_TMP}/m.tri
+             CMD $<TARGET_FILE:spdgen> mountain -s 12 -o ${SPD_TMP}/m.tri)
+spd_cli_test(bad_option fail "unknown option '--fast'" CMD $<TARGET_FILE:spdgen> tetra --fast)
+spd_cli_test(no_dir fail "cannot create" CMD $<TARGET_FILE:spdgen> tetra -s 2 -o ${SPD_TMP}/nodir/t.tri)
+spd_cli_test(stat_missing fail "spdstat: .*missing.tri: cannot open"
+             CMD $<TARGET_FILE:spdstat> ${SPD_TMP}/missing.tri)
+spd_cli_test(stat_nff_error fail "teapot_patches.txt: not a scene name"
+             CMD $<TARGET_FILE:spdstat> ${SPD_TEST_DATA}/teapot_patches.txt)
+spd_cli_test(stat_reference pass "triangles +6048 .*view +from 0.75 1 0.75"
+             CMD $<TARGET_FILE:spdstat> ${SPD_TEST_DATA}/lattice.nff)
+foreach(scene teapot lattice tetra tree mountain)
+  add_test(NAME spd.cli.deterministic_${scene}
+           COMMAND ${CMAKE_COMMAND} -DMODE=same "-DCMD=$<TARGET_FILE:spdgen>|${scene}"
+                   -DOUT_A=${SPD_TMP}/det_${scene}_a.tri -DOUT_B=${SPD_TMP}/det_${scene}_b.tri
+                   -P ${SPD_CLI})
+  set_tests_properties(spd.cli.deterministic_${scene} PROPERTIES TIMEOUT 120 LABELS spd)
+endforeach()
+add_test(NAME spd.cli.deterministic_nff
+         COMMAND ${CMAKE_COMMAND} -DMODE=same "-DCMD=$<TARGET_FILE:spdgen>|teapot|-f|nff"
+                 -DOUT_A=${SPD_TMP}/det_a.nff -DOUT_B=${SPD_TMP}/det_b.nff -P ${SPD_CLI})
+set_tests_properties(spd.cli.deterministic_nff PROPERTIES TIMEOUT 120 LABELS spd)
