@@ -51,11 +51,25 @@ struct RenderSettings {
   int cull_backfaces;  /* 1 (the paper, default): back faces dropped at step 2; 0: drawn too */
   int lights;          /* how many of the scene's lights: 1 (default: the first), N, or RENDER_LIGHTS_ALL */
   float ambient;       /* global ambient term (OpenGL's default light model ambient 0.2) */
-  float zoom_start;    /* camera distance of frame 1 as a multiple of the SPD view's distance (3) */
+  float zoom_start;    /* camera distance of frame 1, in units of the distance at which the scene's
+                          bounding sphere just fills the field of view (frame_setup.cpp);
+                          0 = the scene's own (zoom_defaults) */
+  float zoom_end;      /* the same for the last frame */
   int geometry_only;   /* benchmark: run steps 1-5 (and setup) but draw nothing */
+  /* The scene's bounding box, which fits near and far (frame_setup). When have_bounds is 0
+   * frame_setup computes it from scene->tris; on N nodes, where each holds only part of the
+   * scene, every node must set the bounds of the WHOLE scene here, or the depths differ. */
+  int have_bounds;
+  float bounds_lo[3], bounds_hi[3];
 };
 
 void render_settings_default(RenderSettings* settings);
+
+/* The zoom-in's (start, end) for a scene name (per SPD scene; others get a common default). */
+void zoom_defaults(const char* scene_name, float* start, float* end);
+
+/* Axis-aligned bounding box of the triangles (lo > hi when count is 0). */
+void scene_bounds(const Triangle* tris, long count, float lo[3], float hi[3]);
 
 /* ---- per-frame setup (step 0) ---- */
 struct FrameSetup {

@@ -1,0 +1,41 @@
+/* options.h: the command line of delta_render (the one-node renderer of §3.2 running the
+ * zoom-in of §5). Unknown options and bad values are errors with a message. */
+#ifndef DELTA_OPTIONS_H
+#define DELTA_OPTIONS_H
+
+#include <stddef.h>
+#include <stdio.h>
+
+#include "render.h"
+
+#define OPTIONS_PATH_LEN 1024
+
+struct RenderOptions {
+  char scene[OPTIONS_PATH_LEN];       /* --scene FILE|NAME (required) */
+  int size_factor;                    /* --size-factor N, 0 = the scene's default */
+  int frames;                         /* --frames N (20) */
+  int frame_only;                     /* --frame K, 0 = all */
+  char png_pattern[OPTIONS_PATH_LEN]; /* --png PATTERN, "" = none */
+  int png_channels;                   /* --png-channels 3|4 (3) */
+  char view_json[OPTIONS_PATH_LEN];   /* --view-json FILE, "" = none */
+  int quiet;                          /* --quiet: no per-frame lines */
+  RenderSettings settings;            /* --res, --subpixel, --cull, --lights, --zoom-start */
+};
+
+/* Options another part of the program adds (the composition schemes on N nodes): called for
+ * every option the renderer does not know, with the next argument (or NULL). Returns the number
+ * of arguments it used (1 or 2), 0 when it does not know the option either, -1 on a bad value
+ * (with a message in err). */
+typedef int (*OptionHook)(const char* option, const char* value, void* user, char* err, size_t errlen);
+
+/* 0 to run, 1 when --help was asked for (usage already printed), -1 on error (message in err). */
+int options_parse(int argc, char** argv, RenderOptions* opts, OptionHook hook, void* hook_user,
+                  char* err, size_t errlen);
+void options_usage(FILE* f, const char* program);
+
+/* Check a --png pattern: at most one integer conversion (%d, %02d, %i, ...) and otherwise only
+ * %%. Writes the name for frame into out. 0, or -1 with a message. */
+int options_png_name(const char* pattern, int frame, char* out, size_t outlen, int* has_number,
+                     char* err, size_t errlen);
+
+#endif

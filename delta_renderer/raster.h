@@ -1,0 +1,140 @@
+/* raster.h: §3.2 steps 6-7, scan conversion with Gouraud interpolation into the Z-buffer.
+ *
+ * Inline so that the rendering loop (render_loop.cpp) and the clipper's pieces (clip.cpp) share
+ * one definition and the compiler can specialise the PixelSink / no-sink paths.
+ *
+ * Watertightness. Vertex positions are snapped to fixed point with RASTER_SUBPIXEL_BITS = 8
+ * fractional bits (1/256 pixel). Every triangle that reaches here lies inside the guard band
+ * (|x|, |y| <= RENDER_GUARD_BAND * w in clip space, see render_loop.cpp), so at 2048 x 2048 a
+ * snapped coordinate is within +-(GUARD_BAND + 1) * 1024 * 256 = +-1.3 * 2^20, an edge vector
+ * component within 2^22, and an edge function value (two products of such numbers, plus a sum)
+ * within 2^46: it is computed exactly in int64, so coverage is decided exactly.
+ * A pixel (column i, window row j, y up) is covered when its centre (i + 1/2, j + 1/2) is strictly
+ * inside all three edges, or exactly on an edge that is a top or left edge (top-left rule for
+ * counter-clockwise triangles in y-up window coordinates: an edge going down, or a horizontal
+ * edge going left). Two triangles sharing an edge traverse it in opposite directions, so exactly
+ * one of them owns each pixel centre on it: no pixel drawn twice, none missed.
+ *
+ * Interpolation. Depth and colour are interpolated linearly in screen space with the barycentric
+ * weights e_k / area taken from the exact edge functions: window depth is affine in screen space,
+ * so this is the true depth of the snapped triangle; on a shared edge the weight of the opposite
+ * vertex is exactly 0, so the depth there depends only on the edge's two endpoints.
+ * (Colour is screen-linear, i.e. classic Gouraud; an OpenGL that interpolates colour
+ * perspective-correctly differs by at most a unit or so on these small triangles.)
+ * The depth test is the order-independent pixel_min of pixel.h; fragments with window depth
+ * outside [0, 1) are never written.
+ */
+#ifndef DELTA_RASTER_H
+#define DELTA_RASTER_H
+
+#include <stdint.h>
+
+#include "pixel.h"
+#include "render.h"
+
+#define RASTER_SUBPIXEL_BITS 8
+#define RASTER_ONE (1 << RASTER_SUBPIXEL_BITS)
+#define RASTER_HALF (RASTER_ONE / 2)
+
+/* A triangle ready for scan conversion: snapped, counter-clockwise (area2 > 0). */
+struct RasterTriangle {
+  int32_t x[3], y[3]; /* window coordinates, RASTER_SUBPIXEL_BITS fraction, y up */
+  float z[3];         /* window depth */
+  float rgb[3][3];    /* vertex colours scaled to 0..255 */
+  int64_t area2;      /* twice the signed area in fixed-point units (> 0) */
+};
+
+/* Twice the signed area, fixed-point units: > 0 for counter-clockwise in y-up window space. */
+static inline int64_t raster_area2(const int32_t x[3], const int32_t y[3]) {
+  return (int64_t)(x[1] - x[0]) * (y[2] - y[0]) - (int64_t)(y[1] - y[0]) * (x[2] - x[0]);
+}
+
+/* Pixel-centre bounding box of the snapped triangle, clamped to the screen. 0 when it holds no
+ * pixel centre (the triangle then can produce no fragment). */
+static inline int raster_bbox(const int32_t x[3], const int32_t y[3], int width, int height,
+                              int* i0, int* i1, int* j0, int* j1) {
+  int32_t xmin = x[0], xmax = x[0], ymin = y[0], ymax = y[0];
+  xmin = x[1] < xmin ? x[1] : xmin; xmax = x[1] > xmax ? x[1] : xmax;
+  xmin = x[2] < xmin ? x[2] : xmin; xmax = x[2] > xmax ? x[2] : xmax;
+  ymin = y[1] < ymin ? y[1] : ymin; ymax = y[1] > ymax ? y[1] : ymax;
+  ymin = y[2] < ymin ? y[2] : ymin; ymax = y[2] > ymax ? y[2] : ymax;
+  /* first centre i*ONE + HALF >= min, last centre <= max (arithmetic shifts floor) */
+  int a = (xmin - RASTER_HALF + RASTER_ONE - 1) >> RASTER_SUBPIXEL_BITS;
+  int b = (xmax - RASTER_HALF) >> RASTER_SUBPIXEL_BITS;
+  int c = (ymin - RASTER_HALF + RASTER_ONE - 1) >> RASTER_SUBPIXEL_BITS;
+  int d = (ymax - RASTER_HALF) >> RASTER_SUBPIXEL_BITS;
+  a = a < 0 ? 0 : a;
+  c = c < 0 ? 0 : c;
+  b = b > width - 1 ? width - 1 : b;
+  d = d > height - 1 ? height - 1 : d;
+  *i0 = a; *i1 = b; *j0 = c; *j1 = d;
+  return a <= b && c <= d;
+}
+
+static inline uint32_t raster_channel(float v) {
+  v = v < 0.0f ? 0.0f : (v > 255.0f ? 255.0f : v);
+  return (uint32_t)(v + 0.5f);
+}
+
+/* Scan-convert t over the pixel box [i0,i1] x [j0,j1] (from raster_bbox). with_sink is a
+ * compile-time constant at every call site, so the no-sink path carries no test for it. */
+static inline __attribute__((always_inline)) void raster_scan(
+    const RasterTriangle* t, int i0, int i1, int j0, int j1, ZBuffer* zbuf, PixelSink* sink,
+    const int with_sink, int64_t* fragments, int64_t* written, int64_t* emitted) {
+  int64_t step_x[3], step_y[3], row_value[3];
+  int64_t bias[3];
+  const int32_t px0 = i0 * RASTER_ONE + RASTER_HALF, py0 = j0 * RASTER_ONE + RASTER_HALF;
+  for (int k = 0; k < 3; k++) {
+    const int a = (k + 1) % 3, b = (k + 2) % 3; /* edge a -> b, opposite vertex k */
+    int64_t dx = (int64_t)t->x[b] - t->x[a], dy = (int64_t)t->y[b] - t->y[a];
+    step_x[k] = -dy * RASTER_ONE;
+    step_y[k] = dx * RASTER_ONE;
+    row_value[k] = dx * (py0 - t->y[a]) - dy * (px0 - t->x[a]);
+    bias[k] = (dy < 0 || (dy == 0 && dx < 0)) ? 0 : -1; /* top-left edges keep their centres */
+  }
+  const float inv_area = 1.0f / (float)t->area2;
+  const int width = zbuf->width, height = zbuf->height;
+  pixel_t* pixels = zbuf->pixels;
+  int64_t n_frag = 0, n_written = 0, n_emitted = 0;
+  for (int j = j0; j <= j1; j++) {
+    int64_t e0 = row_value[0], e1 = row_value[1], e2 = row_value[2];
+    pixel_t* row = pixels + (size_t)(height - 1 - j) * width;
+    for (int i = i0; i <= i1; i++) {
+      if (((e0 + bias[0]) | (e1 + bias[1]) | (e2 + bias[2])) >= 0) {
+        float b0 = (float)e0 * inv_area, b1 = (float)e1 * inv_area, b2 = (float)e2 * inv_area;
+        float z = t->z[0] * b0 + t->z[1] * b1 + t->z[2] * b2;
+        uint32_t zbits;
+        memcpy(&zbits, &z, sizeof zbits);
+        n_frag++;
+        if (zbits < 0x3F800000u) { /* 0 <= z < 1; negative z has the sign bit and fails too */
+          uint32_t r = raster_channel(t->rgb[0][0] * b0 + t->rgb[1][0] * b1 + t->rgb[2][0] * b2);
+          uint32_t g = raster_channel(t->rgb[0][1] * b0 + t->rgb[1][1] * b1 + t->rgb[2][1] * b2);
+          uint32_t bl = raster_channel(t->rgb[0][2] * b0 + t->rgb[1][2] * b1 + t->rgb[2][2] * b2);
+          pixel_t key = ((pixel_t)zbits << 32) | pack_rgba8(r, g, bl, 255);
+          if (key < row[i]) {
+            row[i] = key;
+            n_written++;
+            if (with_sink) {
+              uint32_t index = (uint32_t)((size_t)(height - 1 - j) * width + i);
+              if (sink->remote_mask[index]) {
+                sink->emit(sink, index, key);
+                n_emitted++;
+              }
+            }
+          }
+        }
+      }
+      e0 += step_x[0];
+      e1 += step_x[1];
+      e2 += step_x[2];
+    }
+    row_value[0] += step_y[0];
+    row_value[1] += step_y[1];
+    row_value[2] += step_y[2];
+  }
+  *fragments += n_frag;
+  *written += n_written;
+  *emitted += n_emitted;
+}
+
+#endif

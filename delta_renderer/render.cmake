@@ -1,0 +1,21 @@
+# render.cmake: the one-node renderer (issue 4): the pipeline library delta_render_core,
+# the program delta_render and the picture comparison tool imgdiff.
+add_library(delta_render_core STATIC
+  ${CMAKE_CURRENT_LIST_DIR}/zbuffer.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/frame_setup.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render_loop.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/clip.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/render_stats.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/image_io.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/view_json.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/options.cpp)
+target_include_directories(delta_render_core PUBLIC ${CMAKE_CURRENT_LIST_DIR} ${GLM_INCLUDE_DIR})
+target_link_libraries(delta_render_core PUBLIC spd PNG::PNG m)
+
+add_executable(delta_render${DELTA_SUFFIX} ${CMAKE_CURRENT_LIST_DIR}/main.cpp)
+target_link_libraries(delta_render${DELTA_SUFFIX} PRIVATE delta_render_core nx spd)
+
+if(NOT DELTA_SMPI)
+  add_executable(imgdiff ${CMAKE_CURRENT_LIST_DIR}/imgdiff.cpp)
+  target_link_libraries(imgdiff PRIVATE delta_render_core)
+endif()
