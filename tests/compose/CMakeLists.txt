@@ -14,3 +14,10 @@ foreach(np 1 2 3 4 6 8)
   delta_add_mpi_test(NAME compose.contract.np${np} NP ${np} TIMEOUT 150 COMMAND $<TARGET_FILE:compose_contract>)
 endforeach()
 delta_add_mpi_test(NAME compose.contract.big.np4 NP 4 TIMEOUT 150 COMMAND $<TARGET_FILE:compose_contract> --big)
+
+add_executable(compose_distribute_test distribute_test.cpp)
+target_link_libraries(compose_distribute_test PRIVATE delta_compose spd)
+foreach(np 1 3 4)
+  delta_add_mpi_test(NAME compose.distribute.np${np} NP ${np} TIMEOUT 90
+                     COMMAND $<TARGET_FILE:compose_distribute_test> ${CMAKE_CURRENT_BINARY_DIR})
+endforeach()
