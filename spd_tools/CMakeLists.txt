@@ -34,3 +34,9 @@ if(NOT DELTA_SMPI)
   add_executable(spdstat spdstat.cpp)
   target_link_libraries(spdstat PRIVATE spd)
 endif()
+
+# The benchmark (bench/spd_bench.cpp): generation time and peak memory per scene.
+if(NOT DELTA_SMPI AND EXISTS ${PROJECT_SOURCE_DIR}/bench/spd_bench.cpp)
+  add_executable(spd_bench ${PROJECT_SOURCE_DIR}/bench/spd_bench.cpp)
+  target_link_libraries(spd_bench PRIVATE spd)
+endif()

@@ -11,6 +11,13 @@
 
 #include "spd_util.h"
 
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+#define TRI_HOST_LITTLE_ENDIAN 1
+#else
+#define TRI_HOST_LITTLE_ENDIAN 0
+#endif
+static_assert(sizeof(Triangle) == TRI_RECORD_SIZE, "a record is one Triangle");
+
 static void put_u32(unsigned char* p, uint32_t v) {
   p[0] = (unsigned char)v; p[1] = (unsigned char)(v >> 8);
   p[2] = (unsigned char)(v >> 16); p[3] = (unsigned char)(v >> 24);
@@ -176,22 +183,25 @@ long tri_read_records(TriReader* r, Triangle* dst, long max_count, char* err, si
     long want = max_count - done;
     if (want > chunk_max) want = chunk_max;
     if (want > r->total - r->next) want = (long)(r->total - r->next);
-    size_t got = fread(r->buf, TRI_RECORD_SIZE, (size_t)want, r->f);
+    /* On a little-endian host the records are the structs' bytes: read them in place. */
+    unsigned char* raw = TRI_HOST_LITTLE_ENDIAN ? (unsigned char*)(dst + done) : r->buf;
+    size_t got = fread(raw, TRI_RECORD_SIZE, (size_t)want, r->f);
     if ((long)got != want)
       return spd_fail(err, errlen, "%s: byte %lld: file ends inside record %lld (truncated)",
                       r->path, (long long)TRI_HEADER_SIZE + (r->next + (long long)got) * 48,
                       (long long)(r->next + (long long)got));
     for (long k = 0; k < want; k++) {
-      const unsigned char* p = r->buf + k * TRI_RECORD_SIZE;
       float* out = &dst[done + k].v[0][0];
-      for (int i = 0; i < 12; i++) {
-        out[i] = get_f32(p + 4 * i);
+      if (!TRI_HOST_LITTLE_ENDIAN) {
+        const unsigned char* p = r->buf + k * TRI_RECORD_SIZE;
+        for (int i = 0; i < 12; i++) out[i] = get_f32(p + 4 * i);
+      }
+      for (int i = 0; i < 12; i++)
         if (!isfinite(out[i]))
           return spd_fail(err, errlen, "%s: byte %lld: record %lld has a %s %s", r->path,
                           (long long)TRI_HEADER_SIZE + (r->next + k) * 48 + 4 * i,
                           (long long)(r->next + k), isnan(out[i]) ? "NaN" : "infinite",
                           i < 9 ? "coordinate" : "colour");
-      }
     }
     r->next += want;
     done += want;
@@ -238,7 +248,8 @@ int tri_write(const char* path, const Scene* s, char* err, size_t errlen) {
   unsigned char b[TRI_HEADER_SIZE];
   tri_encode_header(s, b);
   int ok = fwrite(b, 1, TRI_HEADER_SIZE, f) == TRI_HEADER_SIZE;
-  static unsigned char buf[TRI_RECORD_SIZE * 4096];
+  unsigned char* buf = (unsigned char*)malloc(TRI_RECORD_SIZE * 4096);
+  if (!buf) ok = 0;
   for (int64_t t = 0; ok && t < s->num_triangles; t += 4096) {
     int64_t n = s->num_triangles - t < 4096 ? s->num_triangles - t : 4096;
     for (int64_t k = 0; k < n; k++) {
@@ -247,5 +258,6 @@ int tri_write(const char* path, const Scene* s, char* err, size_t errlen) {
     }
     ok = fwrite(buf, TRI_RECORD_SIZE, (size_t)n, f) == (size_t)n;
   }
+  free(buf);
   return spd_close_temp(f, tmp, path, ok, err, errlen);
 }

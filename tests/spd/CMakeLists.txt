@@ -16,7 +16,16 @@ file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 spd_add_test(roundtrip ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 spd_add_test(badinput ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 
+# The benchmark runs (small sizes); it prints figures and never fails on speed.
+if(TARGET spd_bench)
+  add_test(NAME spd.bench_runs COMMAND spd_bench --quick --repeat 1 --dir ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+  set_tests_properties(spd.bench_runs PROPERTIES TIMEOUT 120 LABELS spd)
+endif()
+
 # The programs: exit codes, messages, no output on failure, determinism at the default sizes.
+if(NOT TARGET spdgen OR NOT TARGET spdstat)
+  return()
+endif()
 set(SPD_CLI ${CMAKE_CURRENT_SOURCE_DIR}/cli_check.cmake)
 set(SPD_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
 function(spd_cli_test name mode regex)
