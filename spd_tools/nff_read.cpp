@@ -18,40 +18,34 @@ struct NffParser {
   char* pos;
   int line;         /* line of the current position */
   int token_line;   /* line of the last token returned */
+  int in_comment;   /* the last token ended at a '#': skip to the end of that line first */
   char* err;
   size_t errlen;
 };
 
+static int is_space(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\n'; }
+
 /* Next whitespace-separated token (skipping # comments), NUL-terminated in place; NULL at end. */
 static char* next_token(NffParser* p) {
+  if (p->in_comment) {
+    while (*p->pos && *p->pos != '\n') p->pos++;
+    p->in_comment = 0;
+  }
   for (;;) {
-    while (*p->pos == ' ' || *p->pos == '\t' || *p->pos == '\r' || *p->pos == '\n') {
+    while (is_space(*p->pos)) {
       if (*p->pos == '\n') p->line++;
       p->pos++;
     }
-    if (*p->pos == '#') {
-      while (*p->pos && *p->pos != '\n') p->pos++;
-      continue;
-    }
-    break;
+    if (*p->pos != '#') break;
+    while (*p->pos && *p->pos != '\n') p->pos++;
   }
   if (!*p->pos) return NULL;
   char* start = p->pos;
-  while (*p->pos && *p->pos != ' ' && *p->pos != '\t' && *p->pos != '\r' && *p->pos != '\n' &&
-         *p->pos != '#')
-    p->pos++;
+  while (*p->pos && !is_space(*p->pos) && *p->pos != '#') p->pos++;
   p->token_line = p->line;
-  if (*p->pos == '#') {
-    /* a comment glued to a token: keep the comment for the next call */
-    size_t len = (size_t)(p->pos - start);
-    static char glued[256];
-    if (len >= sizeof glued) len = sizeof glued - 1;
-    memcpy(glued, start, len);
-    glued[len] = 0;
-    return glued;
-  }
   if (*p->pos) {
     if (*p->pos == '\n') p->line++;
+    if (*p->pos == '#') p->in_comment = 1; /* a comment glued to the token */
     *p->pos++ = 0;
   }
   return start;
@@ -59,13 +53,13 @@ static char* next_token(NffParser* p) {
 
 /* Peek: is the next token a number (so an optional field is present)? */
 static int next_is_number(NffParser* p) {
+  if (p->in_comment) return 0;
   char* q = p->pos;
-  while (*q == ' ' || *q == '\t' || *q == '\r' || *q == '\n') q++;
+  while (is_space(*q)) q++;
   if (*q == '#' || !*q) return 0;
   char* end;
   strtod(q, &end);
-  return end != q && (*end == 0 || *end == ' ' || *end == '\t' || *end == '\r' || *end == '\n' ||
-                      *end == '#');
+  return end != q && (*end == 0 || is_space(*end) || *end == '#');
 }
 
 static int read_numbers(NffParser* p, double* out, int count, const char* what) {
@@ -282,7 +276,7 @@ int nff_read(const char* path, Scene* out, const NffReadOptions* opts, char* err
   snprintf(s.name, sizeof s.name, "%s", base);
   char* dot = strrchr(s.name, '.');
   if (dot && dot != s.name) *dot = 0;
-  NffParser p = {path, text, text, 1, 1, err, errlen};
+  NffParser p = {path, text, text, 1, 1, 0, err, errlen};
   int rc = parse(&p, &s, &o);
   free(text);
   if (rc != 0) {

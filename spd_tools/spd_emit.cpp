@@ -32,25 +32,22 @@ void sink_init_nff(SpdSink* k, FILE* f, int tessellate, int sphere_res, int cone
 
 /* Degenerate in the stored precision (float): no area to draw, and it would break edge
  * pairing. Both outputs drop the same triangles, so NFF and the Scene agree. */
-static int float_degenerate(const Triangle* t);
+static int float_degenerate(const Triangle* t) {
+  float e1[3], e2[3];
+  for (int i = 0; i < 3; i++) {
+    e1[i] = t->v[1][i] - t->v[0][i];
+    e2[i] = t->v[2][i] - t->v[0][i];
+  }
+  float cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2],
+        cz = e1[0] * e2[1] - e1[1] * e2[0];
+  return cx == 0.0f && cy == 0.0f && cz == 0.0f;
+}
 
 int triangle_is_degenerate(const double p[3][3]) {
   Triangle t;
   for (int v = 0; v < 3; v++)
     for (int i = 0; i < 3; i++) t.v[v][i] = (float)p[v][i];
   return float_degenerate(&t);
-}
-
-static int float_degenerate(const Triangle* tp) {
-  const Triangle& t = *tp;
-  float e1[3], e2[3];
-  for (int i = 0; i < 3; i++) {
-    e1[i] = t.v[1][i] - t.v[0][i];
-    e2[i] = t.v[2][i] - t.v[0][i];
-  }
-  float cx = e1[1] * e2[2] - e1[2] * e2[1], cy = e1[2] * e2[0] - e1[0] * e2[2],
-        cz = e1[0] * e2[1] - e1[1] * e2[0];
-  return cx == 0.0f && cy == 0.0f && cz == 0.0f;
 }
 
 int scene_push_triangle(Scene* s, int64_t* capacity, const double p[3][3], const float rgb[3]) {

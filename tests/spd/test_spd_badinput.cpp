@@ -179,7 +179,7 @@ int main(int argc, char** argv) {
   }
   /* and a good one with comments, a light colour and a polygon split into triangles */
   snprintf(text, sizeof text,
-           "%s# comment\nl 1 2 3 0.5 0.5 0.5 # trailing comment\nf 1 0 0 0.5 0 1 0 0\n"
+           "%s# comment\nl 1 2 3 0.5 0.5 0.5 # trailing comment\nf 1 0 0 0.5 0 1 0 0#glued\n"
            "p 4\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n",
            head);
   snprintf(path, sizeof path, "%s/good.nff", g_dir);
