@@ -30,7 +30,7 @@ int nff_write(const char* path, const Scene* s, char* err, size_t errlen);
 
 /* The pieces SPD-style writers share (spd_write_nff uses them): %g formatting as SPD prints. */
 void nff_write_header(FILE* f, const Scene* s);
-void nff_write_material(FILE* f, float r, float g, float b, float kd, float ks, float shine,
-                        float t, float ior);
+void nff_write_material(FILE* f, double r, double g, double b, double kd, double ks, double shine,
+                        double t, double ior);
 
 #endif

@@ -19,8 +19,8 @@ void nff_write_header(FILE* f, const Scene* s) {
   }
 }
 
-void nff_write_material(FILE* f, float r, float g, float b, float kd, float ks, float shine,
-                        float t, float ior) {
+void nff_write_material(FILE* f, double r, double g, double b, double kd, double ks, double shine,
+                        double t, double ior) {
   fprintf(f, "f %g %g %g %g %g %g %g %g\n", r, g, b, kd, ks, shine, t, ior);
 }
 

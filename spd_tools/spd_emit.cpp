@@ -84,7 +84,7 @@ void sink_material(SpdSink* k, double r, double g, double b, double kd, double k
   k->rgb[0] = (float)(kd * r);
   k->rgb[1] = (float)(kd * g);
   k->rgb[2] = (float)(kd * b);
-  if (k->nff) fprintf(k->nff, "f %g %g %g %g %g %g %g %g\n", r, g, b, kd, ks, shine, t, ior);
+  if (k->nff) nff_write_material(k->nff, r, g, b, kd, ks, shine, t, ior);
 }
 
 void sink_polygon(SpdSink* k, int n, const double (*v)[3]) {

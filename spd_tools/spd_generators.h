@@ -36,7 +36,8 @@ int spd_is_scene(const char* scene_name);
 /* The paper's size factor for the scene (9, 10, 9, 9, 50), or -1 for an unknown name. */
 int spd_default_size_factor(const char* scene_name);
 
-/* The accepted size factors [min, max] (bounded so the scene fits in memory); -1 if unknown. */
+/* The accepted size factors [min, max]: mountain 1..11, tree 1..14, tetra 1..12, lattice 1..40,
+ * teapot 2..400 (bounded so the scene fits in memory); 0 on success, -1 for an unknown name. */
 int spd_size_factor_range(const char* scene_name, int* min_sf, int* max_sf);
 
 /* Triangles spd_generate emits for these inputs (size_factor 0 = default, opts NULL =
