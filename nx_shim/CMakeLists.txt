@@ -7,3 +7,8 @@ if(DELTA_SMPI)
 else()
   target_link_libraries(nx PUBLIC MPI::MPI_CXX MPI::MPI_C)
 endif()
+
+if(DELTA_SMPI AND NOT DELTA_BUILD_TESTS)
+  # the SMPI twins of the NX test programs, run by the default build's smpirun tests
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/nx ${PROJECT_BINARY_DIR}/tests/nx)
+endif()

@@ -7,7 +7,7 @@
  * always drains what arrives, so every rendezvous completes), handlers that run while a node
  * waits, and EQMSGLONG detected from the probed length before any byte lands.
  *
- * Under Open MPI waits poll (Improbe); under SMPI they block in Mprobe, and sends are detached
+ * Under Open MPI waits poll (Improbe); under SMPI they block in MPI_Probe, and sends are detached
  * (smpi/send-is-detached-thresh, see docs/SIMULATED_DELTA.md), so simulated time is charged
  * only by the network model.
  */
@@ -262,20 +262,61 @@ static void queue_append(long type, long node, long length, char* data) {
   g_queue_tail = q;
 }
 
+/* A message MPI has shown us but we have not received yet. Open MPI has matched probes
+ * (Improbe/Mrecv); SMPI does not, so there the probed (source, tag) is received by name, which
+ * takes the same message since one thread receives and MPI keeps order per source and tag. */
+struct ProbedMessage {
+  MPI_Status st;
+#ifndef NX_SMPI
+  MPI_Message msg;
+#endif
+};
+
+static int probe_any(int blocking, ProbedMessage* m) {
+  int flag = 1;
+#ifdef NX_SMPI
+  if (blocking)
+    MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, nx_comm, &m->st);
+  else
+    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, nx_comm, &flag, &m->st);
+#else
+  if (blocking)
+    MPI_Mprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, nx_comm, &m->msg, &m->st);
+  else
+    MPI_Improbe(MPI_ANY_SOURCE, MPI_ANY_TAG, nx_comm, &flag, &m->msg, &m->st);
+#endif
+  return flag;
+}
+
+static void probe_from(int source, int tag, ProbedMessage* m) {
+#ifdef NX_SMPI
+  MPI_Probe(source, tag, nx_comm, &m->st);
+#else
+  MPI_Mprobe(source, tag, nx_comm, &m->msg, &m->st);
+#endif
+}
+
+static void recv_probed(void* buf, int count, MPI_Datatype type, ProbedMessage* m) {
+#ifdef NX_SMPI
+  MPI_Recv(buf, count, type, m->st.MPI_SOURCE, m->st.MPI_TAG, nx_comm, MPI_STATUS_IGNORE);
+#else
+  MPI_Mrecv(buf, count, type, &m->msg, MPI_STATUS_IGNORE);
+#endif
+}
+
 /* Receives one probed MPI message and gives it to its receive, or queues it. */
-static void handle_message(MPI_Message msg, MPI_Status* st) {
-  long node = st->MPI_SOURCE;
-  long type = st->MPI_TAG;
+static void handle_message(ProbedMessage* m) {
+  long node = m->st.MPI_SOURCE;
+  long type = m->st.MPI_TAG;
   int length_int = 0;
-  MPI_Get_count(st, MPI_BYTE, &length_int);
+  MPI_Get_count(&m->st, MPI_BYTE, &length_int);
   long length = length_int;
   if (type == g_tag_limit) { /* header of a type above the tag bound; the body follows */
     long header[2];
-    MPI_Mrecv(header, 2, MPI_LONG, &msg, MPI_STATUS_IGNORE);
+    recv_probed(header, 2, MPI_LONG, m);
     type = header[0];
     length = header[1];
-    MPI_Status body_status;
-    MPI_Mprobe((int)node, (int)g_tag_limit, nx_comm, &msg, &body_status);
+    probe_from((int)node, (int)g_tag_limit, m);
   }
   PostedRecv* p = g_posted_head;
   while (p && !post_matches(p, type, node))
@@ -287,7 +328,7 @@ static void handle_message(MPI_Message msg, MPI_Status* st) {
   }
   if (p) {
     posted_remove(p);
-    MPI_Mrecv(p->buf, (int)length, MPI_BYTE, &msg, MPI_STATUS_IGNORE);
+    recv_probed(p->buf, (int)length, MPI_BYTE, m);
     post_completed(p, type, length, node);
     return;
   }
@@ -297,19 +338,16 @@ static void handle_message(MPI_Message msg, MPI_Status* st) {
     if (!data)
       nx_fatal("out of memory queueing a message of %ld bytes", length);
   }
-  MPI_Mrecv(data, (int)length, MPI_BYTE, &msg, MPI_STATUS_IGNORE);
+  recv_probed(data, (int)length, MPI_BYTE, m);
   queue_append(type, node, length, data);
 }
 
 /* Takes one message from MPI if one is there; returns 1 if it did. */
 static int poll_once(void) {
-  int flag = 0;
-  MPI_Message msg;
-  MPI_Status st;
-  MPI_Improbe(MPI_ANY_SOURCE, MPI_ANY_TAG, nx_comm, &flag, &msg, &st);
-  if (!flag)
+  ProbedMessage m;
+  if (!probe_any(0, &m))
     return 0;
-  handle_message(msg, &st);
+  handle_message(&m);
   return 1;
 }
 
@@ -335,10 +373,9 @@ static void run_deferred_handlers(void) {
 /* Blocks until one more message has been taken from MPI (or, polling, tried once). */
 static void wait_step(void) {
 #ifdef NX_SMPI
-  MPI_Message msg;
-  MPI_Status st;
-  MPI_Mprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, nx_comm, &msg, &st);
-  handle_message(msg, &st);
+  ProbedMessage m;
+  probe_any(1, &m);
+  handle_message(&m);
 #else
   poll_once();
 #endif
