@@ -17,30 +17,52 @@
 #define DELTA_LIGHTING_H
 
 #include <math.h>
+#include <stdint.h>
 
 #include "render.h"
 
-/* out = the vertex colour scaled to 0..255 */
-static inline void light_vertex(const FrameSetup* setup, const float n[3], const float p[3],
-                                const float kd[3], float out[3]) {
-  float sum_r = setup->ambient, sum_g = setup->ambient, sum_b = setup->ambient;
+typedef float light_v4f __attribute__((vector_size(16)));
+typedef int32_t light_v4i __attribute__((vector_size(16)));
+
+/* The three vertex colours of a triangle, scaled to 0..255, into rgb[vertex][channel]; p[k] is
+ * vertex k, normal the (unnormalised) face normal. The vertices are the lanes of 4-wide vectors
+ * (lane 3 repeats vertex 0), so the square roots and divisions of the three run together. */
+static inline void light_triangle(const FrameSetup* setup, const float normal[3], const float* p0,
+                                  const float* p1, const float* p2, const float kd[3],
+                                  float rgb[3][3]) {
+  const float inv_len = 1.0f / sqrtf(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
+  const float nx = normal[0] * inv_len, ny = normal[1] * inv_len, nz = normal[2] * inv_len;
+  const light_v4f px = {p0[0], p1[0], p2[0], p0[0]};
+  const light_v4f py = {p0[1], p1[1], p2[1], p0[1]};
+  const light_v4f pz = {p0[2], p1[2], p2[2], p0[2]};
+  const float a = setup->ambient;
+  light_v4f sum_r = {a, a, a, a}, sum_g = sum_r, sum_b = sum_r;
+  const light_v4f zero = {0.0f, 0.0f, 0.0f, 0.0f};
   for (int l = 0; l < setup->num_lights; l++) {
-    float lx = setup->light_world[l][0] - p[0];
-    float ly = setup->light_world[l][1] - p[1];
-    float lz = setup->light_world[l][2] - p[2];
-    float len2 = lx * lx + ly * ly + lz * lz;
-    float n_dot_l = n[0] * lx + n[1] * ly + n[2] * lz;
-    if (n_dot_l > 0.0f && len2 > 0.0f) {
-      float diffuse = n_dot_l / sqrtf(len2);
-      sum_r += setup->light_rgb[l][0] * diffuse;
-      sum_g += setup->light_rgb[l][1] * diffuse;
-      sum_b += setup->light_rgb[l][2] * diffuse;
-    }
+    const light_v4f lx = setup->light_world[l][0] - px;
+    const light_v4f ly = setup->light_world[l][1] - py;
+    const light_v4f lz = setup->light_world[l][2] - pz;
+    const light_v4f len2 = lx * lx + ly * ly + lz * lz;
+    const light_v4f n_dot_l = nx * lx + ny * ly + nz * lz;
+    light_v4f len;
+    for (int k = 0; k < 4; k++) len[k] = sqrtf(len2[k]);
+    /* max(0, n.L): a light behind the face (or on the vertex, len 0) adds nothing */
+    const light_v4i lit = n_dot_l > zero;
+    const light_v4f diffuse = (light_v4f)((light_v4i)(n_dot_l / len) & lit);
+    sum_r += setup->light_rgb[l][0] * diffuse;
+    sum_g += setup->light_rgb[l][1] * diffuse;
+    sum_b += setup->light_rgb[l][2] * diffuse;
   }
-  float r = kd[0] * sum_r, g = kd[1] * sum_g, b = kd[2] * sum_b;
-  out[0] = (r > 1.0f ? 1.0f : r) * 255.0f;
-  out[1] = (g > 1.0f ? 1.0f : g) * 255.0f;
-  out[2] = (b > 1.0f ? 1.0f : b) * 255.0f;
+  const light_v4f one = {1.0f, 1.0f, 1.0f, 1.0f};
+  light_v4f r = kd[0] * sum_r, g = kd[1] * sum_g, b = kd[2] * sum_b;
+  r = (r > one ? one : r) * 255.0f;
+  g = (g > one ? one : g) * 255.0f;
+  b = (b > one ? one : b) * 255.0f;
+  for (int k = 0; k < 3; k++) {
+    rgb[k][0] = r[k];
+    rgb[k][1] = g[k];
+    rgb[k][2] = b[k];
+  }
 }
 
 #endif

@@ -106,7 +106,9 @@ static inline __attribute__((always_inline)) void raster_scan(
         uint32_t zbits;
         memcpy(&zbits, &z, sizeof zbits);
         n_frag++;
-        if (zbits < 0x3F800000u) { /* 0 <= z < 1; negative z has the sign bit and fails too */
+        /* 0 <= z < 1 (a negative z has the sign bit and fails too), and not behind the pixel:
+         * the colour is worked out only for a fragment that can win */
+        if (zbits < 0x3F800000u && zbits <= (uint32_t)(row[i] >> 32)) {
           uint32_t r = raster_channel(t->rgb[0][0] * b0 + t->rgb[1][0] * b1 + t->rgb[2][0] * b2);
           uint32_t g = raster_channel(t->rgb[0][1] * b0 + t->rgb[1][1] * b1 + t->rgb[2][1] * b2);
           uint32_t bl = raster_channel(t->rgb[0][2] * b0 + t->rgb[1][2] * b1 + t->rgb[2][2] * b2);

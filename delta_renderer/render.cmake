@@ -11,6 +11,9 @@ add_library(delta_render_core STATIC
   ${CMAKE_CURRENT_LIST_DIR}/options.cpp)
 target_include_directories(delta_render_core PUBLIC ${CMAKE_CURRENT_LIST_DIR} ${GLM_INCLUDE_DIR})
 target_link_libraries(delta_render_core PUBLIC spd PNG::PNG m)
+# No errno from math functions, so lrintf and sqrtf become single instructions. This changes no
+# result (unlike -ffast-math, which the bit-exact goldens forbid).
+target_compile_options(delta_render_core PRIVATE -fno-math-errno)
 
 add_executable(delta_render${DELTA_SUFFIX} ${CMAKE_CURRENT_LIST_DIR}/main.cpp)
 target_link_libraries(delta_render${DELTA_SUFFIX} PRIVATE delta_render_core nx spd)
@@ -18,4 +21,10 @@ target_link_libraries(delta_render${DELTA_SUFFIX} PRIVATE delta_render_core nx s
 if(NOT DELTA_SMPI)
   add_executable(imgdiff ${CMAKE_CURRENT_LIST_DIR}/imgdiff.cpp)
   target_link_libraries(imgdiff PRIVATE delta_render_core)
+endif()
+
+# The one-node benchmark (prints figures, never fails on speed).
+if(NOT DELTA_SMPI)
+  add_executable(render_bench ${PROJECT_SOURCE_DIR}/bench/render_bench.cpp)
+  target_link_libraries(render_bench PRIVATE delta_render_core spd)
 endif()

@@ -43,13 +43,60 @@ static inline void window_map_init(const FrameSetup* setup, WindowMap* map) {
   map->offset_y = (setup->viewport[1] + setup->viewport[3] * 0.5f) * (float)RASTER_ONE;
 }
 
-/* Perspective divide, viewport, snap; z to window depth with glDepthRange(0, 1). */
+/* Rounding to the nearest integer (ties to even) by adding and subtracting 1.5 * 2^23: exact for
+ * |x| < 2^22, which the guard band guarantees (raster.h), and the same in scalar and vector code. */
+#define SNAP_ROUND_MAGIC 12582912.0f
+
+typedef float v4f __attribute__((vector_size(16)));
+typedef int32_t v4i __attribute__((vector_size(16)));
+
+/* Perspective divide, viewport, snap; z to window depth with glDepthRange(0, 1). The same
+ * operations in the same order as the vector snap of the rendering loop, so a vertex shared by a
+ * clipped and an unclipped triangle lands on the same fixed-point position. */
 static inline void snap_vertex(const WindowMap* map, float x, float y, float z, float w,
                                int32_t* xi, int32_t* yi, float* zw) {
   const float inv_w = 1.0f / w;
-  *xi = (int32_t)lrintf(x * inv_w * map->scale_x + map->offset_x);
-  *yi = (int32_t)lrintf(y * inv_w * map->scale_y + map->offset_y);
+  const float wx = x * inv_w * map->scale_x + map->offset_x;
+  const float wy = y * inv_w * map->scale_y + map->offset_y;
+  *xi = (int32_t)((wx + SNAP_ROUND_MAGIC) - SNAP_ROUND_MAGIC);
+  *yi = (int32_t)((wy + SNAP_ROUND_MAGIC) - SNAP_ROUND_MAGIC);
   *zw = z * inv_w * 0.5f + 0.5f;
+}
+
+/* All lanes -1 when |x| <= G w, |y| <= G w, |z| <= w and w > 0 (|w| <= inf * w); NaN fails. */
+static inline v4i v4_inside(v4f c, v4f limit) {
+  const v4f w = {c[3], c[3], c[3], c[3]};
+  const v4i abs_mask = {0x7fffffff, 0x7fffffff, 0x7fffffff, 0x7fffffff};
+  const v4f magnitude = (v4f)((v4i)c & abs_mask);
+  return (v4i)(magnitude <= w * limit);
+}
+
+#define CLIP_REJECT 0xFFFFFFFFu
+
+/* For a triangle that is not inside the guard band: CLIP_REJECT when it is wholly outside one
+ * plane of the view volume (or has a NaN), otherwise the planes it must be clipped against. */
+static unsigned classify(const float clip[3][4]) {
+  unsigned out_all = 63u, guard_any = 0u;
+  for (int k = 0; k < 3; k++) {
+    const float x = clip[k][0], y = clip[k][1], z = clip[k][2], w = clip[k][3];
+    const float gw = CLIP_GUARD_BAND * w;
+    if (!(x == x && y == y && z == z && w == w)) return CLIP_REJECT;
+    /* bits as CLIP_LEFT .. CLIP_FAR; out: beyond the screen, guard: beyond the guard band */
+    unsigned out = (x < -w ? 1u : 0u) | (x > w ? 2u : 0u) | (y < -w ? 4u : 0u) |
+                   (y > w ? 8u : 0u) | (z < -w ? 16u : 0u) | (z > w ? 32u : 0u);
+    unsigned guard = (x < -gw ? 1u : 0u) | (x > gw ? 2u : 0u) | (y < -gw ? 4u : 0u) |
+                     (y > gw ? 8u : 0u) | (out & 48u);
+    out_all &= out;
+    guard_any |= guard;
+  }
+  return out_all ? CLIP_REJECT : guard_any;
+}
+
+/* The snapped triangle lies wholly beyond one edge of the screen. */
+static inline int off_screen(const int32_t x[3], const int32_t y[3], int width, int height) {
+  const int32_t xw = width * RASTER_ONE, yh = height * RASTER_ONE;
+  return (x[0] < 0 && x[1] < 0 && x[2] < 0) || (x[0] > xw && x[1] > xw && x[2] > xw) ||
+         (y[0] < 0 && y[1] < 0 && y[2] < 0) || (y[0] > yh && y[1] > yh && y[2] > yh);
 }
 
 /* A triangle that needed clipping: light, clip, then each piece of the fan like any triangle. */
@@ -57,14 +104,14 @@ static void render_clipped(const FrameSetup* setup, const WindowMap* map, const 
                            const float normal[3], const float clip_xyzw[3][4], unsigned planes,
                            ZBuffer* zbuf, PixelSink* sink, RenderStats* s) {
   ClipVertex in[3], poly[CLIP_MAX_VERTICES];
-  float len = sqrtf(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
-  float unit[3] = {normal[0] / len, normal[1] / len, normal[2] / len};
+  float rgb[3][3];
+  light_triangle(setup, normal, tri->v[0], tri->v[1], tri->v[2], tri->rgb, rgb);
   for (int k = 0; k < 3; k++) {
     in[k].x = clip_xyzw[k][0];
     in[k].y = clip_xyzw[k][1];
     in[k].z = clip_xyzw[k][2];
     in[k].w = clip_xyzw[k][3];
-    light_vertex(setup, unit, tri->v[k], tri->rgb, in[k].rgb);
+    memcpy(in[k].rgb, rgb[k], sizeof rgb[k]);
   }
   int n = clip_triangle(in, planes, poly);
   if (n < 3) return;
@@ -141,12 +188,23 @@ static inline __attribute__((always_inline)) void render_loop(const FrameSetup* 
   WindowMap map;
   window_map_init(setup, &map);
   const float* m = setup->mvp;
+  const v4f col0 = {m[0], m[1], m[2], m[3]}, col1 = {m[4], m[5], m[6], m[7]};
+  const v4f col2 = {m[8], m[9], m[10], m[11]}, col3 = {m[12], m[13], m[14], m[15]};
+  const v4f guard_limit = {CLIP_GUARD_BAND, CLIP_GUARD_BAND, 1.0f, INFINITY};
+  const v4f window_scale = {map.scale_x, map.scale_y, 0.5f, 0.0f};
+  const v4f window_offset = {map.offset_x, map.offset_y, 0.5f, 0.0f};
+  const v4f round_magic = {SNAP_ROUND_MAGIC, SNAP_ROUND_MAGIC, 0.0f, 0.0f};
+  const v4f one = {1.0f, 1.0f, 1.0f, 1.0f};
   const float ex = setup->eye_world[0], ey = setup->eye_world[1], ez = setup->eye_world[2];
   const int cull = setup->cull_backfaces;
   const int discard = setup->subpixel_mode == SUBPIXEL_DISCARD;
   const int geometry_only = setup->geometry_only;
   const int width = zbuf->width, height = zbuf->height;
   s.triangles_in = count;
+  /* counters in locals (registers), not in s, whose address the clipped path takes */
+  int64_t n_culled = 0, n_rejected = 0, n_subpixel = 0, n_subpixel_discarded = 0, n_no_pixel = 0;
+  int64_t n_rasterised = 0, n_fragments = 0, n_written = 0, n_emitted = 0, area_count = 0;
+  int64_t area_fixed = 0; /* sum of area2, exact */
 
   for (long t = 0; t < count; t++) {
     const Triangle* tri = &tris[t];
@@ -160,87 +218,96 @@ static inline __attribute__((always_inline)) void render_loop(const FrameSetup* 
     /* 2: back-face culling, seen from the eye (exact for perspective) */
     const float facing = normal[0] * (ex - p0[0]) + normal[1] * (ey - p0[1]) + normal[2] * (ez - p0[2]);
     if (cull && !(facing > 0.0f)) {
-      s.culled++;
+      n_culled++;
       continue;
     }
-    /* 4: perspective transformation */
-    float clip[3][4];
+    /* 4: perspective transformation, a vertex per 4-wide vector (x, y, z, w) */
+    v4f clip[3];
     for (int k = 0; k < 3; k++) {
       const float* p = tri->v[k];
-      clip[k][0] = m[0] * p[0] + m[4] * p[1] + m[8] * p[2] + m[12];
-      clip[k][1] = m[1] * p[0] + m[5] * p[1] + m[9] * p[2] + m[13];
-      clip[k][2] = m[2] * p[0] + m[6] * p[1] + m[10] * p[2] + m[14];
-      clip[k][3] = m[3] * p[0] + m[7] * p[1] + m[11] * p[2] + m[15];
+      clip[k] = col0 * p[0] + col1 * p[1] + col2 * p[2] + col3;
     }
-    /* 5: outside one screen plane -> rejected; beyond the guard band or near/far -> clipped */
-    unsigned out_all = 63u, guard_any = 0u, not_a_number = 0u;
+    /* 5: inside the guard band and between near and far (which implies w > 0) -> accepted */
+    v4i inside = v4_inside(clip[0], guard_limit) & v4_inside(clip[1], guard_limit) & v4_inside(clip[2], guard_limit);
+    if (!(inside[0] & inside[1] & inside[2] & inside[3])) {
+      float clip_xyzw[3][4];
+      memcpy(clip_xyzw, clip, sizeof clip_xyzw);
+      unsigned planes = classify(clip_xyzw);
+      if (planes == CLIP_REJECT) {
+        s.rejected++;
+      } else {
+        s.clipped++;
+        render_clipped(setup, &map, tri, normal, clip_xyzw, planes, zbuf, with_sink ? sink : 0, &s);
+      }
+      continue;
+    }
+    /* the snap: perspective divide, viewport, round to fixed point; window depth */
+    int32_t sx[3], sy[3];
+    float sz[3];
     for (int k = 0; k < 3; k++) {
-      const float x = clip[k][0], y = clip[k][1], z = clip[k][2], w = clip[k][3];
-      const float gw = CLIP_GUARD_BAND * w;
-      /* bits as CLIP_LEFT .. CLIP_FAR; out: beyond the screen, guard: beyond the guard band */
-      unsigned out = (x < -w ? 1u : 0u) | (x > w ? 2u : 0u) | (y < -w ? 4u : 0u) |
-                     (y > w ? 8u : 0u) | (z < -w ? 16u : 0u) | (z > w ? 32u : 0u);
-      unsigned guard = (x < -gw ? 1u : 0u) | (x > gw ? 2u : 0u) | (y < -gw ? 4u : 0u) |
-                       (y > gw ? 8u : 0u) | (out & 48u);
-      not_a_number |= !(x == x && y == y && z == z && w == w);
-      out_all &= out;
-      guard_any |= guard;
+      const v4f w = {clip[k][3], clip[k][3], clip[k][3], clip[k][3]};
+      const v4f window = clip[k] * (one / w) * window_scale + window_offset;
+      const v4f rounded = (window + round_magic) - round_magic;
+      sx[k] = (int32_t)rounded[0];
+      sy[k] = (int32_t)rounded[1];
+      sz[k] = window[2];
     }
-    if (out_all | not_a_number) {
-      s.rejected++;
-      continue;
-    }
-    if (guard_any) {
-      s.clipped++;
-      render_clipped(setup, &map, tri, normal, clip, guard_any, zbuf, with_sink ? sink : 0, &s);
-      continue;
-    }
-    s.trivially_accepted++;
-    RasterTriangle rt;
-    for (int k = 0; k < 3; k++)
-      snap_vertex(&map, clip[k][0], clip[k][1], clip[k][2], clip[k][3], &rt.x[k], &rt.y[k], &rt.z[k]);
-    int64_t area2 = raster_area2(rt.x, rt.y);
+    int64_t area2 = raster_area2(sx, sy);
     int v1 = 1, v2 = 2; /* which scene vertex sits at raster vertex 1 and 2 */
     if (area2 <= 0) {
       if (cull || area2 == 0) { /* snapped to a line, or flipped by the snap */
-        s.no_pixel++;
+        n_no_pixel++;
         continue;
       }
-      int32_t tx = rt.x[1], ty = rt.y[1];
-      float tz = rt.z[1];
-      rt.x[1] = rt.x[2]; rt.y[1] = rt.y[2]; rt.z[1] = rt.z[2];
-      rt.x[2] = tx; rt.y[2] = ty; rt.z[2] = tz;
       area2 = -area2;
       v1 = 2;
       v2 = 1;
     }
-    rt.area2 = area2;
-    s.area_sum += (double)area2 * (1.0 / (double)SUBPIXEL_AREA2);
-    s.area_count++;
+    area_fixed += area2;
+    if (area_fixed > ((int64_t)1 << 62)) { /* area2 < 2^46 (raster.h): flush long before overflow */
+      s.area_sum += (double)area_fixed / (double)SUBPIXEL_AREA2;
+      area_fixed = 0;
+    }
+    area_count++;
     if (area2 < SUBPIXEL_AREA2) {
-      s.subpixel++;
+      n_subpixel++;
       if (discard) {
-        s.subpixel_discarded++;
+        n_subpixel_discarded++;
         continue;
       }
     }
+    RasterTriangle rt;
+    rt.x[0] = sx[0]; rt.y[0] = sy[0]; rt.z[0] = sz[0];
+    rt.x[1] = sx[v1]; rt.y[1] = sy[v1]; rt.z[1] = sz[v1];
+    rt.x[2] = sx[v2]; rt.y[2] = sy[v2]; rt.z[2] = sz[v2];
+    rt.area2 = area2;
     int i0, i1, j0, j1;
     if (!raster_bbox(rt.x, rt.y, width, height, &i0, &i1, &j0, &j1)) {
-      s.no_pixel++;
+      if (off_screen(rt.x, rt.y, width, height))
+        n_rejected++;
+      else
+        n_no_pixel++;
       continue;
     }
     /* 3: lighting, only now that the triangle will produce fragments */
-    const float inv_len = 1.0f / sqrtf(normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2]);
-    const float unit[3] = {normal[0] * inv_len, normal[1] * inv_len, normal[2] * inv_len};
-    light_vertex(setup, unit, p0, tri->rgb, rt.rgb[0]);
-    light_vertex(setup, unit, tri->v[v1], tri->rgb, rt.rgb[1]);
-    light_vertex(setup, unit, tri->v[v2], tri->rgb, rt.rgb[2]);
+    light_triangle(setup, normal, p0, tri->v[v1], tri->v[v2], tri->rgb, rt.rgb);
     if (geometry_only) continue;
-    s.rasterised++;
+    n_rasterised++;
     /* 6-7 */
-    raster_scan(&rt, i0, i1, j0, j1, zbuf, sink, with_sink, &s.fragments, &s.fragments_written,
-                &s.fragments_emitted);
+    raster_scan(&rt, i0, i1, j0, j1, zbuf, sink, with_sink, &n_fragments, &n_written, &n_emitted);
   }
+  s.culled += n_culled;
+  s.rejected += n_rejected;
+  s.subpixel += n_subpixel;
+  s.subpixel_discarded += n_subpixel_discarded;
+  s.no_pixel += n_no_pixel;
+  s.rasterised += n_rasterised;
+  s.fragments += n_fragments;
+  s.fragments_written += n_written;
+  s.fragments_emitted += n_emitted;
+  s.area_sum += (double)area_fixed / (double)SUBPIXEL_AREA2;
+  s.area_count += area_count;
+  s.trivially_accepted = s.triangles_in - s.culled - s.rejected - s.clipped;
   render_stats_add(stats, &s);
 }
 
