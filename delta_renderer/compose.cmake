@@ -17,11 +17,3 @@ add_library(delta_compose STATIC
   ${DELTA_COMPOSE_DIR}/distribute.cpp)
 target_include_directories(delta_compose PUBLIC ${DELTA_COMPOSE_DIR})
 target_link_libraries(delta_compose PUBLIC nx spd)
-
-# The N-node driver needs the renderer (render.cmake's delta_render_core).
-if(TARGET delta_render_core)
-  add_library(delta_sortlast_core STATIC ${DELTA_COMPOSE_DIR}/sortlast.cpp)
-  target_link_libraries(delta_sortlast_core PUBLIC delta_compose delta_render_core nx spd)
-  add_executable(delta_sortlast${DELTA_SUFFIX} ${DELTA_COMPOSE_DIR}/sortlast_main.cpp)
-  target_link_libraries(delta_sortlast${DELTA_SUFFIX} PRIVATE delta_sortlast_core)
-endif()

@@ -83,15 +83,11 @@ struct ComposeCounters {
 void compose_counters_clear(ComposeCounters* c);
 void compose_counters_add(ComposeCounters* total, const ComposeCounters* part);
 
-/* One DPFS A- or B-type destination: a small ring of buffers, one being filled and the others
- * possibly in flight, so a full buffer goes out at once without waiting for the previous one
- * (a message is complete only when its receiver next looks, up to poll_every triangles later). */
-#define DPFS_RING 4
+/* One DPFS A- or B-type destination: a buffer being filled and one in flight. */
 struct DpfsOutBuffer {
-  PixelMsgBuffer buf[DPFS_RING];
-  long mid[DPFS_RING];  /* isend of buf[k], or -1 */
-  int fill;             /* the buffer being filled */
-  int in_flight;        /* buffers before fill (cyclically) still being sent */
+  PixelMsgBuffer fill;
+  PixelMsgBuffer flight;
+  long flight_mid;      /* message id of flight's isend, or -1 */
   long node;            /* destination */
 };
 
@@ -125,8 +121,6 @@ void compose_free(ComposeContext* ctx);
  * composed image. DPFS/DPFSL given a full sub-image treat its remote pixels as the rendered
  * fragments (the overlapped form is compose_dpfs_frame). */
 void compose_frame(ComposeContext* ctx, pixel_t* zbuf);
-/* The same, telling when the scheme's pre-processing (PPB's boxes) ended: that part is Rend. */
-void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at);
 
 /* The schemes (one file each). */
 void compose_bs(ComposeContext* ctx, pixel_t* zbuf);
@@ -139,8 +133,7 @@ void compose_dpf(ComposeContext* ctx, pixel_t* zbuf); /* DPF and DPFL (the map d
  * [first, first + count) into zbuf, handing every fragment at a remote_mask pixel to
  * compose_dpfs_emit(ctx, pixel_index, key) instead of keeping it. compose_dpfs_frame calls it
  * every poll_every items and checks for messages in between (the first while loop), then runs
- * the second and third loops. *rend_end gets dclock() at the end of the first loop. The caller
- * clears ctx->counters first (compose_counters_clear). */
+ * the second and third loops. *rend_end gets dclock() at the end of the first loop. */
 typedef void (*ComposeRenderChunk)(void* user, int64_t first, int64_t count, pixel_t* zbuf);
 void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
                         ComposeRenderChunk render_chunk, void* user, double* rend_end);
