@@ -17,3 +17,22 @@ add_library(delta_compose STATIC
   ${DELTA_COMPOSE_DIR}/distribute.cpp)
 target_include_directories(delta_compose PUBLIC ${DELTA_COMPOSE_DIR})
 target_link_libraries(delta_compose PUBLIC nx spd)
+
+# Synthetic sub-images for the composition tests and the benchmark.
+add_library(compose_synth STATIC ${PROJECT_SOURCE_DIR}/tests/compose/synth.cpp)
+target_link_libraries(compose_synth PUBLIC delta_compose)
+target_include_directories(compose_synth PUBLIC ${PROJECT_SOURCE_DIR}/tests/compose)
+
+if(NOT DELTA_SMPI)
+  # prints figures, never fails on speed
+  add_executable(compose_bench ${PROJECT_SOURCE_DIR}/bench/compose_bench.cpp)
+  target_link_libraries(compose_bench PRIVATE compose_synth)
+endif()
+
+# The N-node driver needs the renderer (render.cmake's delta_render_core).
+if(TARGET delta_render_core)
+  add_library(delta_sortlast_core STATIC ${DELTA_COMPOSE_DIR}/sortlast.cpp)
+  target_link_libraries(delta_sortlast_core PUBLIC delta_compose delta_render_core nx spd)
+  add_executable(delta_sortlast${DELTA_SUFFIX} ${DELTA_COMPOSE_DIR}/sortlast_main.cpp)
+  target_link_libraries(delta_sortlast${DELTA_SUFFIX} PRIVATE delta_sortlast_core)
+endif()

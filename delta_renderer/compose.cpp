@@ -1,6 +1,7 @@
 /* compose.cpp: the composition contract of §4 -- scheme names, set-up of the regions and the
  * bounded buffers every scheme uses, the per-frame entry point and the serial reference. */
 #include "compose.h"
+#include "../nx_shim/nx.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -115,9 +116,31 @@ int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, 
   }
   if (s == SCHEME_DPF || s == SCHEME_DPFL) {
     for (int k = 0; k < 2; k++)
-      if (pmb_alloc(&ctx->msg_send[k], opt->message_bytes) != 0 ||
-          pmb_alloc(&ctx->msg_recv[k], opt->message_bytes) != 0)
-        goto oom;
+      if (pmb_alloc(&ctx->msg_recv[k], opt->message_bytes) != 0) goto oom;
+    const int32_t chunk = ctx->msg_recv[0].max_count;
+    int64_t entries = 0;
+    for (int i = 0; i < opt->rows; i++)
+      if (i != ctx->my_row) entries += pixel_queue_entries(ctx->map.row_sets[i].pixels, chunk);
+    for (int j = 0; j < opt->cols; j++)
+      if (j != ctx->my_col)
+        entries += pixel_queue_entries(ctx->map.node_sets[ctx->my_row * opt->cols + j].pixels, chunk);
+    ctx->queue_store = (QueuedPixel*)malloc((size_t)(entries > 0 ? entries : 1) * sizeof(QueuedPixel));
+    ctx->queue_phase1 = (PixelQueue*)calloc((size_t)opt->rows, sizeof(PixelQueue));
+    ctx->queue_phase2 = (PixelQueue*)calloc((size_t)opt->cols, sizeof(PixelQueue));
+    if (!ctx->queue_store || !ctx->queue_phase1 || !ctx->queue_phase2) goto oom;
+    int64_t at = 0;
+    for (int i = 0; i < opt->rows; i++) {
+      if (i == ctx->my_row) continue;
+      int64_t cap = pixel_queue_entries(ctx->map.row_sets[i].pixels, chunk);
+      pixel_queue_init(&ctx->queue_phase1[i], ctx->queue_store + at, cap, chunk);
+      at += cap;
+    }
+    for (int j = 0; j < opt->cols; j++) {
+      if (j == ctx->my_col) continue;
+      int64_t cap = pixel_queue_entries(ctx->map.node_sets[ctx->my_row * opt->cols + j].pixels, chunk);
+      pixel_queue_init(&ctx->queue_phase2[j], ctx->queue_store + at, cap, chunk);
+      at += cap;
+    }
   }
   if (s == SCHEME_DPFS || s == SCHEME_DPFSL) {
     ctx->remote_mask = (uint8_t*)malloc((size_t)ctx->screen_pixels);
@@ -126,21 +149,14 @@ int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, 
     if (!ctx->remote_mask || !ctx->dpfs_out_a || !ctx->dpfs_out_b) goto oom;
     for (int64_t t = 0; t < ctx->screen_pixels; t++)
       ctx->remote_mask[t] = ctx->map.owner[t] != my_node;
-    for (int i = 0; i < opt->rows; i++) {
-      DpfsOutBuffer* o = &ctx->dpfs_out_a[i];
-      o->flight_mid = -1;
-      o->node = (long)i * opt->cols + ctx->my_col;
-      if (i == ctx->my_row) continue;
-      if (pmb_alloc(&o->fill, opt->buffer_bytes) != 0 || pmb_alloc(&o->flight, opt->buffer_bytes) != 0)
-        goto oom;
-    }
-    for (int j = 0; j < opt->cols; j++) {
-      DpfsOutBuffer* o = &ctx->dpfs_out_b[j];
-      o->flight_mid = -1;
-      o->node = (long)ctx->my_row * opt->cols + j;
-      if (j == ctx->my_col) continue;
-      if (pmb_alloc(&o->fill, opt->buffer_bytes) != 0 || pmb_alloc(&o->flight, opt->buffer_bytes) != 0)
-        goto oom;
+    for (int k = 0; k < opt->rows + opt->cols; k++) {
+      int is_a = k < opt->rows, idx = is_a ? k : k - opt->rows;
+      DpfsOutBuffer* o = is_a ? &ctx->dpfs_out_a[idx] : &ctx->dpfs_out_b[idx];
+      o->node = is_a ? (long)idx * opt->cols + ctx->my_col : (long)ctx->my_row * opt->cols + idx;
+      for (int b = 0; b < DPFS_RING; b++) o->mid[b] = -1;
+      if (is_a ? idx == ctx->my_row : idx == ctx->my_col) continue; /* no buffer to oneself */
+      for (int b = 0; b < DPFS_RING; b++)
+        if (pmb_alloc(&o->buf[b], opt->buffer_bytes) != 0) goto oom;
     }
     for (int k = 0; k < 2; k++)
       if (pmb_alloc(&ctx->msg_recv[k], opt->buffer_bytes) != 0) goto oom;
@@ -160,20 +176,16 @@ void compose_free(ComposeContext* ctx) {
   free(ctx->recv_pixels);
   free(ctx->send_pixels);
   free(ctx->part_boxes);
-  for (int k = 0; k < 2; k++) {
-    pmb_free(&ctx->msg_send[k]);
-    pmb_free(&ctx->msg_recv[k]);
+  for (int k = 0; k < 2; k++) pmb_free(&ctx->msg_recv[k]);
+  free(ctx->queue_store);
+  free(ctx->queue_phase1);
+  free(ctx->queue_phase2);
+  for (int b = 0; b < DPFS_RING; b++) {
+    if (ctx->dpfs_out_a)
+      for (int i = 0; i < ctx->opt.rows; i++) pmb_free(&ctx->dpfs_out_a[i].buf[b]);
+    if (ctx->dpfs_out_b)
+      for (int j = 0; j < ctx->opt.cols; j++) pmb_free(&ctx->dpfs_out_b[j].buf[b]);
   }
-  if (ctx->dpfs_out_a)
-    for (int i = 0; i < ctx->opt.rows; i++) {
-      pmb_free(&ctx->dpfs_out_a[i].fill);
-      pmb_free(&ctx->dpfs_out_a[i].flight);
-    }
-  if (ctx->dpfs_out_b)
-    for (int j = 0; j < ctx->opt.cols; j++) {
-      pmb_free(&ctx->dpfs_out_b[j].fill);
-      pmb_free(&ctx->dpfs_out_b[j].flight);
-    }
   free(ctx->dpfs_out_a);
   free(ctx->dpfs_out_b);
   free(ctx->remote_mask);
@@ -203,15 +215,20 @@ static void whole_image_chunk(void* user, int64_t first, int64_t count, pixel_t*
 }
 
 void compose_frame(ComposeContext* ctx, pixel_t* zbuf) {
+  double prepared_at;
+  compose_frame_split(ctx, zbuf, &prepared_at);
+}
+
+void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at) {
   compose_counters_clear(&ctx->counters);
   ctx->audit_epoch += 2;
+  if (ctx->opt.scheme == SCHEME_PPB) compose_ppb_prepare(ctx, zbuf);
+  if (ctx->opt.scheme == SCHEME_DPF || ctx->opt.scheme == SCHEME_DPFL) compose_dpf_prepare(ctx, zbuf);
+  *prepared_at = dclock();
   switch (ctx->opt.scheme) {
     case SCHEME_BS: compose_bs(ctx, zbuf); break;
     case SCHEME_PP: compose_pp(ctx, zbuf); break;
-    case SCHEME_PPB:
-      compose_ppb_prepare(ctx, zbuf);
-      compose_ppb(ctx, zbuf);
-      break;
+    case SCHEME_PPB: compose_ppb(ctx, zbuf); break;
     case SCHEME_DPF:
     case SCHEME_DPFL: compose_dpf(ctx, zbuf); break;
     default: {

@@ -46,7 +46,7 @@ int compose_scheme_overlaps_rendering(int scheme); /* 1 for DPFS and DPFSL */
 
 #define COMPOSE_DEFAULT_BUFFER_BYTES 4096   /* §4.7: A- and B-type buffers of 4 KB */
 #define COMPOSE_DEFAULT_POLL_EVERY 30       /* §4.7: check for messages every n = 30 triangles */
-#define COMPOSE_DEFAULT_MESSAGE_BYTES 65536 /* DPF/DPFL: bound of one active-pixel message */
+#define COMPOSE_DEFAULT_MESSAGE_BYTES (1 << 20) /* DPF/DPFL: bound of one active-pixel message */
 #define COMPOSE_MAX_NODES 4096            /* fixed ring tables */
 #define COMPOSE_MIN_BUFFER_BYTES 64
 #define COMPOSE_MAX_BUFFER_BYTES (64 * 1024 * 1024)
@@ -83,11 +83,15 @@ struct ComposeCounters {
 void compose_counters_clear(ComposeCounters* c);
 void compose_counters_add(ComposeCounters* total, const ComposeCounters* part);
 
-/* One DPFS A- or B-type destination: a buffer being filled and one in flight. */
+/* One DPFS A- or B-type destination: a small ring of buffers, one being filled and the others
+ * possibly in flight, so a full buffer goes out at once without waiting for the previous one
+ * (a message is complete only when its receiver next looks, up to poll_every triangles later). */
+#define DPFS_RING 4
 struct DpfsOutBuffer {
-  PixelMsgBuffer fill;
-  PixelMsgBuffer flight;
-  long flight_mid;      /* message id of flight's isend, or -1 */
+  PixelMsgBuffer buf[DPFS_RING];
+  long mid[DPFS_RING];  /* isend of buf[k], or -1 */
+  int fill;             /* the buffer being filled */
+  int in_flight;        /* buffers before fill (cyclically) still being sent */
   long node;            /* destination */
 };
 
@@ -101,7 +105,9 @@ struct ComposeContext {
   pixel_t* send_pixels;         /* PPB: one outgoing packed portion */
   int64_t portion_capacity;     /* pixels in each of those */
   BBox* part_boxes;             /* PPB: bounding box per final part (num_nodes) */
-  PixelMsgBuffer msg_send[2];   /* DPF: outgoing active-pixel messages */
+  QueuedPixel* queue_store;     /* DPF: room for every active-pixel queue, sized once */
+  PixelQueue* queue_phase1;     /* DPF: one per mesh row (to the node of this column there) */
+  PixelQueue* queue_phase2;     /* DPF: one per mesh column (to the node of this row there) */
   PixelMsgBuffer msg_recv[2];   /* DPF and DPFS: incoming */
   uint8_t* remote_mask;         /* DPFS: 1 where the final owner is another node */
   DpfsOutBuffer* dpfs_out_a;    /* DPFS: rows - 1 A-type buffers, indexed by mesh row */
@@ -121,19 +127,25 @@ void compose_free(ComposeContext* ctx);
  * composed image. DPFS/DPFSL given a full sub-image treat its remote pixels as the rendered
  * fragments (the overlapped form is compose_dpfs_frame). */
 void compose_frame(ComposeContext* ctx, pixel_t* zbuf);
+/* The same, telling when the scheme's pre-processing (PPB's boxes) ended: that part is Rend. */
+void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at);
 
 /* The schemes (one file each). */
 void compose_bs(ComposeContext* ctx, pixel_t* zbuf);
 void compose_pp(ComposeContext* ctx, pixel_t* zbuf);
 void compose_ppb_prepare(ComposeContext* ctx, const pixel_t* zbuf); /* the bounding boxes */
 void compose_ppb(ComposeContext* ctx, pixel_t* zbuf);
-void compose_dpf(ComposeContext* ctx, pixel_t* zbuf); /* DPF and DPFL (the map differs) */
+/* DPF and DPFL (the map differs): prepare builds the active-pixel queues from the local image
+ * (the "pre-processing for composition" §5 counts in Rend), compose_dpf sends them. */
+void compose_dpf_prepare(ComposeContext* ctx, const pixel_t* zbuf);
+void compose_dpf(ComposeContext* ctx, pixel_t* zbuf);
 
 /* DPFS/DPFSL (§4.7) overlapped with rendering. The caller's render_chunk renders items
  * [first, first + count) into zbuf, handing every fragment at a remote_mask pixel to
  * compose_dpfs_emit(ctx, pixel_index, key) instead of keeping it. compose_dpfs_frame calls it
  * every poll_every items and checks for messages in between (the first while loop), then runs
- * the second and third loops. *rend_end gets dclock() at the end of the first loop. */
+ * the second and third loops. *rend_end gets dclock() at the end of the first loop. The caller
+ * clears ctx->counters first (compose_counters_clear). */
 typedef void (*ComposeRenderChunk)(void* user, int64_t first, int64_t count, pixel_t* zbuf);
 void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
                         ComposeRenderChunk render_chunk, void* user, double* rend_end);

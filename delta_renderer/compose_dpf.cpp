@@ -3,30 +3,38 @@
  * DPF and DPFL share this mechanism and differ only in the region map: coherent portions for
  * DPF, scanlines interleaved among a column's nodes in phase 1 for DPFL (region_map.h).
  *
- * Phase 1 (y, within the column, r - 1 steps): in step j a node sends the active pixels of the
- * portion of the node j rows below (wrapping) straight to it and receives from the node j rows
- * above, so every step is a shift of the sub-ring and no two messages of a step share a link
- * (§4.5's contention-free order). Received pixels are Z-buffered into the local image at once
- * (the intermediate Z-buffering of Fig. 8), so phase 2 forwards each position once however many
- * nodes contributed to it. Phase 2 (x, within the row, c - 1 steps) does the same with the
- * final parts. Active pixels travel as 12-byte (position, pixel) entries in bounded messages
- * (pixel_queue.h), the last one flagged; a node keeps draining its incoming stream while it
- * waits for its own sends, so no send order can deadlock. */
+ * Before composition each node puts its active pixels that it does not own into active-pixel
+ * queues (pixel_queue.h): one per other row of its column (phase 1) and one per other node of
+ * its row (phase 2). §5 counts this pre-processing in Rend.
+ * Phase 1 (y, within the column, r - 1 steps): in step j a node sends its queue for the node j
+ * rows below (wrapping) straight to it and receives from the node j rows above, so every step
+ * is a shift of the sub-ring and no two messages of a step share a link (§4.5's contention-free
+ * order). Received pixels are Z-buffered at once (the intermediate Z-buffering of Fig. 8); one
+ * that lands on a position of a row neighbour's part where this node had nothing joins that
+ * neighbour's phase-2 queue, so phase 2 forwards each position once, with the value Z-buffering
+ * left there (the queue's values are read afresh from the Z-buffer when phase 2 starts).
+ * Phase 2 (x, within the row, c - 1 steps) sends those queues the same way.
+ * A queue goes as bounded messages, the last one flagged; a node keeps taking its incoming
+ * stream while it waits for its own sends, so no send order can deadlock. */
 #include "compose.h"
 #include "msg_types.h"
 #include "../nx_shim/nx.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+
+#define DPF_SENDS_IN_FLIGHT 8
 
 struct DpfStream {
   ComposeContext* ctx;
   pixel_t* zbuf;
   long type;
   int phase;
-  long src_node;
-  long rmid;     /* posted receive, or -1 once the last message arrived */
-  int rbuf;      /* which of ctx->msg_recv it is posted into */
-  long smid[2];  /* isends in flight from ctx->msg_send[k] */
-  int sbuf;      /* the buffer being filled */
-  long dest_node;
+  long rmid;   /* posted receive, or -1 once the last message arrived */
+  int rbuf;    /* which of ctx->msg_recv it is posted into */
+  long smid[DPF_SENDS_IN_FLIGHT];
+  int sends;   /* isends started */
+  int oldest;  /* isends completed */
 };
 
 static void dpf_post_receive(DpfStream* s) {
@@ -34,17 +42,45 @@ static void dpf_post_receive(DpfStream* s) {
   s->rmid = irecv(s->type, b->bytes, b->capacity);
 }
 
-/* Composes a completed receive and posts the next unless it was the last. */
+/* Phase 1's receive: Z-buffer, and queue for phase 2 what lands fresh on a neighbour's part. */
+static int64_t dpf_take_phase1(ComposeContext* ctx, pixel_t* zbuf, const void* msg, long bytes, long node,
+                               long type) {
+  uint32_t n = pixel_msg_count(msg, bytes, node, type);
+  const QueuedPixel* q = (const QueuedPixel*)((const unsigned char*)msg + sizeof(PixelMsgHeader));
+  const int me = ctx->my_node, cols = ctx->opt.cols;
+  const int32_t* owner = ctx->map.owner;
+  for (uint32_t k = 0; k < n; k++) {
+    uint32_t t = q[k].pos;
+    if ((int64_t)t >= ctx->screen_pixels) {
+      fprintf(stderr, "compose: message type %ld from node %ld holds a pixel off the screen\n", type, node);
+      exit(1);
+    }
+    pixel_t key = queued_key(&q[k]);
+    int o = owner[t];
+    if (o != me) {
+      if (o / cols != ctx->my_row) {
+        fprintf(stderr, "compose: node %d got pixel %u of node %d in phase 1\n", me, t, o);
+        exit(1);
+      }
+      if (zbuf[t] == PIXEL_EMPTY) pixel_queue_append(&ctx->queue_phase2[o % cols], t, key);
+    }
+    zbuf[t] = pixel_min(zbuf[t], key);
+  }
+  return n;
+}
+
 static void dpf_take_message(DpfStream* s) {
   ComposeContext* ctx = s->ctx;
   PixelMsgBuffer* b = &ctx->msg_recv[s->rbuf];
-  uint32_t n = pixel_msg_check(b->bytes, infocount(), ctx->screen_pixels, infonode(), s->type);
+  const long bytes = infocount(), node = infonode();
   int last = (pmb_header(b)->flags & PIXEL_MSG_LAST) != 0;
   s->rbuf ^= 1;
   if (last) s->rmid = -1;
   else dpf_post_receive(s); /* the next one may land while this one composes */
-  ctx->counters.pixels_composed += pixel_msg_compose(s->zbuf, b->bytes);
-  ctx->counters.bytes_unpacked += (int64_t)n * sizeof(QueuedPixel);
+  int64_t n = s->phase == 0 ? dpf_take_phase1(ctx, s->zbuf, b->bytes, bytes, node, s->type)
+                            : pixel_msg_compose_checked(s->zbuf, b->bytes, bytes, ctx->screen_pixels, node, s->type);
+  ctx->counters.pixels_composed += n;
+  ctx->counters.bytes_unpacked += n * (int64_t)sizeof(QueuedPixel);
   ctx->counters.messages_received[s->phase]++;
 }
 
@@ -52,83 +88,109 @@ static void dpf_poll_receive(DpfStream* s) {
   while (s->rmid >= 0 && msgdone(s->rmid)) dpf_take_message(s);
 }
 
-/* Waits for a send to complete while draining the incoming stream. */
-static void dpf_wait_send(DpfStream* s, long* mid) {
-  if (*mid < 0) return;
+static void dpf_wait_oldest_send(DpfStream* s) {
+  long* mid = &s->smid[s->oldest % DPF_SENDS_IN_FLIGHT];
   while (!msgdone(*mid)) dpf_poll_receive(s);
   *mid = -1;
+  s->oldest++;
 }
 
-static void dpf_send_buffer(DpfStream* s, int last) {
-  ComposeContext* ctx = s->ctx;
-  PixelMsgBuffer* b = &ctx->msg_send[s->sbuf];
-  if (last) pmb_header(b)->flags |= PIXEL_MSG_LAST;
-  long bytes = pmb_message_bytes(b);
-  s->smid[s->sbuf] = isend(s->type, b->bytes, bytes, s->dest_node, 0);
-  ctx->counters.messages_sent[s->phase]++;
-  ctx->counters.bytes_sent[s->phase] += bytes;
-  ctx->counters.pixels_sent[s->phase] += pmb_header(b)->count;
-  ctx->counters.bytes_packed += (int64_t)pmb_header(b)->count * sizeof(QueuedPixel);
-  s->sbuf ^= 1;
-  dpf_wait_send(s, &s->smid[s->sbuf]);
-  pmb_reset(&ctx->msg_send[s->sbuf]);
-  dpf_poll_receive(s);
-}
-
-/* One step: the active pixels of runs to dest, while composing what src sends. */
-static void dpf_step(ComposeContext* ctx, pixel_t* zbuf, const PixelRun* runs, int32_t nruns,
-                     long dest, long src, long type, int phase) {
+/* One step: queue q to dest, while composing what comes in on type. */
+static void dpf_step(ComposeContext* ctx, pixel_t* zbuf, PixelQueue* q, long dest, long type, int phase) {
   DpfStream s;
   s.ctx = ctx;
   s.zbuf = zbuf;
   s.type = type;
   s.phase = phase;
-  s.src_node = src;
-  s.dest_node = dest;
   s.rbuf = 0;
-  s.sbuf = 0;
-  s.smid[0] = s.smid[1] = -1;
+  s.sends = s.oldest = 0;
   dpf_post_receive(&s);
-  PixelMsgBuffer* b = &ctx->msg_send[0];
-  pmb_reset(b);
-  const uint32_t stamp = ctx->audit_epoch + (uint32_t)phase;
-  for (int32_t k = 0; k < nruns; k++) {
-    for (int32_t t = runs[k].begin; t < runs[k].end; t++) {
-      pixel_t key = zbuf[t];
-      if (key == PIXEL_EMPTY) continue;
-      if (ctx->audit_stamp) {
-        if (ctx->audit_stamp[t] == stamp) ctx->counters.duplicate_pixels[phase]++;
-        ctx->audit_stamp[t] = stamp;
-      }
-      pmb_append(b, (uint32_t)t, key);
-      if (pmb_full(b)) {
-        dpf_send_buffer(&s, 0);
-        b = &ctx->msg_send[s.sbuf];
-      }
-    }
+  pixel_queue_close(q);
+  for (int64_t at = 0; at < q->used;) {
+    PixelMsgHeader* h = (PixelMsgHeader*)&q->slots[at];
+    long bytes = (long)((1 + h->count) * sizeof(QueuedPixel));
+    if (s.sends - s.oldest == DPF_SENDS_IN_FLIGHT) dpf_wait_oldest_send(&s);
+    s.smid[s.sends++ % DPF_SENDS_IN_FLIGHT] = isend(type, h, bytes, dest, 0);
+    ctx->counters.messages_sent[phase]++;
+    ctx->counters.bytes_sent[phase] += bytes;
+    ctx->counters.pixels_sent[phase] += h->count;
+    at += 1 + h->count;
+    dpf_poll_receive(&s);
   }
-  dpf_send_buffer(&s, 1);
   while (s.rmid >= 0) {
     msgwait(s.rmid);
     dpf_take_message(&s);
   }
-  dpf_wait_send(&s, &s.smid[0]);
-  dpf_wait_send(&s, &s.smid[1]);
+  while (s.oldest < s.sends) dpf_wait_oldest_send(&s);
+}
+
+/* Appends the active pixels of runs to q. */
+static void dpf_queue_runs(ComposeContext* ctx, const pixel_t* zbuf, const PixelRun* runs, int32_t nruns,
+                           PixelQueue* q, int phase) {
+  const uint32_t stamp = ctx->audit_epoch;
+  int64_t packed = 0;
+  for (int32_t k = 0; k < nruns; k++) {
+    for (int32_t t = runs[k].begin; t < runs[k].end; t++) {
+      pixel_t key = zbuf[t];
+      if (key == PIXEL_EMPTY) continue;
+      if (ctx->audit_stamp && phase == 0) { /* phase 2's queues are audited when they go */
+        if (ctx->audit_stamp[t] == stamp) ctx->counters.duplicate_pixels[phase]++;
+        ctx->audit_stamp[t] = stamp;
+      }
+      pixel_queue_append(q, (uint32_t)t, key);
+      packed++;
+    }
+  }
+  ctx->counters.bytes_packed += packed * (int64_t)sizeof(QueuedPixel);
+}
+
+void compose_dpf_prepare(ComposeContext* ctx, const pixel_t* zbuf) {
+  const int r = ctx->opt.rows, c = ctx->opt.cols, i = ctx->my_row, jc = ctx->my_col;
+  for (int k = 0; k < r; k++) {
+    if (k == i) continue;
+    PixelQueue* q = &ctx->queue_phase1[k];
+    pixel_queue_init(q, q->slots, q->capacity, q->chunk_max);
+    dpf_queue_runs(ctx, zbuf, region_row_runs(&ctx->map, k), ctx->map.row_sets[k].count, q, 0);
+  }
+  for (int j = 0; j < c; j++) {
+    if (j == jc) continue;
+    PixelQueue* q = &ctx->queue_phase2[j];
+    pixel_queue_init(q, q->slots, q->capacity, q->chunk_max);
+    const int node = i * c + j;
+    dpf_queue_runs(ctx, zbuf, region_node_runs(&ctx->map, node), ctx->map.node_sets[node].count, q, 1);
+  }
+}
+
+/* The phase-2 queue's values as intermediate Z-buffering left them. */
+static void dpf_refresh(ComposeContext* ctx, const pixel_t* zbuf, PixelQueue* q) {
+  const uint32_t stamp = ctx->audit_epoch + 1;
+  for (int64_t at = 0; at < q->used;) {
+    PixelMsgHeader* h = (PixelMsgHeader*)&q->slots[at];
+    QueuedPixel* e = &q->slots[at + 1];
+    for (uint32_t k = 0; k < h->count; k++) {
+      pixel_t key = zbuf[e[k].pos];
+      e[k].z_bits = (uint32_t)(key >> 32);
+      e[k].rgba = (uint32_t)key;
+    }
+    if (ctx->audit_stamp)
+      for (uint32_t k = 0; k < h->count; k++) {
+        if (ctx->audit_stamp[e[k].pos] == stamp) ctx->counters.duplicate_pixels[1]++;
+        ctx->audit_stamp[e[k].pos] = stamp;
+      }
+    at += 1 + h->count;
+  }
 }
 
 void compose_dpf(ComposeContext* ctx, pixel_t* zbuf) {
   const int r = ctx->opt.rows, c = ctx->opt.cols;
   const int i = ctx->my_row, jc = ctx->my_col;
   for (int j = 1; j < r; j++) {
-    int dest_row = (i + j) % r, src_row = (i - j + r) % r;
-    const RunSet* set = &ctx->map.row_sets[dest_row];
-    dpf_step(ctx, zbuf, ctx->map.row_runs + set->first, set->count, (long)dest_row * c + jc,
-             (long)src_row * c + jc, MSG_DPF_PHASE1 + j, 0);
+    int dest_row = (i + j) % r;
+    dpf_step(ctx, zbuf, &ctx->queue_phase1[dest_row], (long)dest_row * c + jc, MSG_DPF_PHASE1 + j, 0);
   }
+  for (int j = 1; j < c; j++) dpf_refresh(ctx, zbuf, &ctx->queue_phase2[(jc + j) % c]);
   for (int j = 1; j < c; j++) {
-    int dest_col = (jc + j) % c, src_col = (jc - j + c) % c;
-    const RunSet* set = &ctx->map.node_sets[i * c + dest_col];
-    dpf_step(ctx, zbuf, ctx->map.node_runs + set->first, set->count, (long)i * c + dest_col,
-             (long)i * c + src_col, MSG_DPF_PHASE2 + j, 1);
+    int dest_col = (jc + j) % c;
+    dpf_step(ctx, zbuf, &ctx->queue_phase2[dest_col], (long)i * c + dest_col, MSG_DPF_PHASE2 + j, 1);
   }
 }

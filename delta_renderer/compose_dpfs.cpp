@@ -60,9 +60,9 @@ static void dpfs_take(ComposeContext* ctx, int kind) {
       c->pixels_composed++;
     } else if (kind == DPFS_RECV_A && owner / cols == ctx->my_row) {
       DpfsOutBuffer* o = &ctx->dpfs_out_b[owner % cols];
-      pmb_append(&o->fill, t, key);
+      pmb_append(&o->buf[o->fill], t, key);
       c->bytes_packed += sizeof(QueuedPixel);
-      if (pmb_full(&o->fill)) dpfs_send(ctx, o, 1, 0);
+      if (pmb_full(&o->buf[o->fill])) dpfs_send(ctx, o, 1, 0);
     } else {
       fprintf(stderr, "compose: node %d got pixel %u (owner %d) in a %s-type message it cannot place\n",
               me, t, owner, kind == DPFS_RECV_A ? "A" : "B");
@@ -92,25 +92,27 @@ static int dpfs_poll(ComposeContext* ctx, int take_a) {
   }
 }
 
-static void dpfs_wait_flight(ComposeContext* ctx, DpfsOutBuffer* o, int phase) {
-  if (o->flight_mid < 0) return;
-  while (!msgdone(o->flight_mid)) dpfs_poll(ctx, phase == 0);
-  o->flight_mid = -1;
+/* Waits for the oldest buffer in flight to o while taking incoming messages. */
+static void dpfs_wait_oldest(ComposeContext* ctx, DpfsOutBuffer* o, int phase) {
+  int oldest = (o->fill - o->in_flight + DPFS_RING) % DPFS_RING;
+  while (!msgdone(o->mid[oldest])) dpfs_poll(ctx, phase == 0);
+  o->mid[oldest] = -1;
+  o->in_flight--;
 }
 
 static void dpfs_send(ComposeContext* ctx, DpfsOutBuffer* o, int phase, int last) {
-  dpfs_wait_flight(ctx, o, phase);
-  if (last) pmb_header(&o->fill)->flags |= PIXEL_MSG_LAST;
-  PixelMsgBuffer tmp = o->flight;
-  o->flight = o->fill;
-  o->fill = tmp;
-  pmb_reset(&o->fill);
-  long bytes = pmb_message_bytes(&o->flight);
-  o->flight_mid = isend(phase == 0 ? MSG_DPFS_A : MSG_DPFS_B, o->flight.bytes, bytes, o->node, 0);
+  PixelMsgBuffer* b = &o->buf[o->fill];
+  if (last) pmb_header(b)->flags |= PIXEL_MSG_LAST;
+  long bytes = pmb_message_bytes(b);
+  o->mid[o->fill] = isend(phase == 0 ? MSG_DPFS_A : MSG_DPFS_B, b->bytes, bytes, o->node, 0);
   ComposeCounters* c = &ctx->counters;
   c->messages_sent[phase]++;
   c->bytes_sent[phase] += bytes;
-  c->pixels_sent[phase] += pmb_header(&o->flight)->count;
+  c->pixels_sent[phase] += pmb_header(b)->count;
+  o->in_flight++;
+  o->fill = (o->fill + 1) % DPFS_RING;
+  if (o->in_flight == DPFS_RING) dpfs_wait_oldest(ctx, o, phase); /* the ring is full */
+  pmb_reset(&o->buf[o->fill]);
 }
 
 void compose_dpfs_emit(ComposeContext* ctx, uint32_t t, pixel_t key) {
@@ -121,12 +123,12 @@ void compose_dpfs_emit(ComposeContext* ctx, uint32_t t, pixel_t key) {
   c->bytes_packed += sizeof(QueuedPixel);
   if (orow != ctx->my_row) {
     DpfsOutBuffer* o = &ctx->dpfs_out_a[orow];
-    pmb_append(&o->fill, t, key);
-    if (pmb_full(&o->fill)) dpfs_send(ctx, o, 0, 0);
+    pmb_append(&o->buf[o->fill], t, key);
+    if (pmb_full(&o->buf[o->fill])) dpfs_send(ctx, o, 0, 0);
   } else {
     DpfsOutBuffer* o = &ctx->dpfs_out_b[owner % cols];
-    pmb_append(&o->fill, t, key);
-    if (pmb_full(&o->fill)) dpfs_send(ctx, o, 1, 0);
+    pmb_append(&o->buf[o->fill], t, key);
+    if (pmb_full(&o->buf[o->fill])) dpfs_send(ctx, o, 1, 0);
   }
 }
 
@@ -140,9 +142,9 @@ void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
   dpfs_state.lasts[0] = dpfs_state.lasts[1] = 0;
   dpfs_state.rmid[0] = dpfs_state.rmid[1] = -1;
   for (int k = 0; k < r; k++)
-    if (k != i) pmb_reset(&ctx->dpfs_out_a[k].fill);
+    if (k != i) pmb_reset(&ctx->dpfs_out_a[k].buf[ctx->dpfs_out_a[k].fill]);
   for (int k = 0; k < c; k++)
-    if (k != jc) pmb_reset(&ctx->dpfs_out_b[k].fill);
+    if (k != jc) pmb_reset(&ctx->dpfs_out_b[k].buf[ctx->dpfs_out_b[k].fill]);
   if (r > 1) dpfs_post(ctx, DPFS_RECV_A);
   if (c > 1) dpfs_post(ctx, DPFS_RECV_B);
 
@@ -151,8 +153,11 @@ void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
   for (int64_t first = 0; first < num_items; first += n) {
     int64_t count = num_items - first < n ? num_items - first : n;
     render_chunk(user, first, count, zbuf);
-    ctx->counters.polls++;
-    dpfs_poll(ctx, 1);
+    /* one msgdone per check, A and B in turn: each call that finds nothing costs a trip
+     * through MPI's progress engine */
+    int kind = (int)(ctx->counters.polls++ & 1);
+    if (dpfs_state.rmid[kind] < 0) kind ^= 1;
+    while (dpfs_state.rmid[kind] >= 0 && msgdone(dpfs_state.rmid[kind])) dpfs_take(ctx, kind);
   }
   *rend_end = dclock();
 
@@ -165,7 +170,7 @@ void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
   while (dpfs_state.rmid[DPFS_RECV_B] >= 0) dpfs_poll(ctx, 0);
 
   for (int k = 0; k < r; k++)
-    if (k != i) dpfs_wait_flight(ctx, &ctx->dpfs_out_a[k], 0);
+    while (k != i && ctx->dpfs_out_a[k].in_flight > 0) dpfs_wait_oldest(ctx, &ctx->dpfs_out_a[k], 0);
   for (int k = 0; k < c; k++)
-    if (k != jc) dpfs_wait_flight(ctx, &ctx->dpfs_out_b[k], 1);
+    while (k != jc && ctx->dpfs_out_b[k].in_flight > 0) dpfs_wait_oldest(ctx, &ctx->dpfs_out_b[k], 1);
 }

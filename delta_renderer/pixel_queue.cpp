@@ -21,6 +21,22 @@ void pmb_free(PixelMsgBuffer* b) {
   memset(b, 0, sizeof *b);
 }
 
+uint32_t pixel_msg_count(const void* msg, long bytes, long node, long type) {
+  PixelMsgHeader h;
+  if (bytes < (long)sizeof h) {
+    fprintf(stderr, "compose: message type %ld from node %ld is %ld bytes, shorter than its header\n",
+            type, node, bytes);
+    exit(1);
+  }
+  memcpy(&h, msg, sizeof h);
+  if ((long)(sizeof h + (size_t)h.count * sizeof(QueuedPixel)) != bytes) {
+    fprintf(stderr, "compose: message type %ld from node %ld: %u pixels do not fill its %ld bytes\n",
+            type, node, h.count, bytes);
+    exit(1);
+  }
+  return h.count;
+}
+
 uint32_t pixel_msg_check(const void* msg, long bytes, int64_t screen_pixels, long node, long type) {
   PixelMsgHeader h;
   if (bytes < (long)sizeof h) {
@@ -53,6 +69,36 @@ int64_t pixel_msg_compose(pixel_t* zbuf, const void* msg) {
     pixel_t key = queued_key(&q[k]);
     pixel_t* dst = zbuf + q[k].pos;
     *dst = pixel_min(*dst, key);
+  }
+  return h.count;
+}
+
+int64_t pixel_msg_compose_checked(pixel_t* zbuf, const void* msg, long bytes, int64_t screen_pixels,
+                                  long node, long type) {
+  PixelMsgHeader h;
+  if (bytes < (long)sizeof h) {
+    fprintf(stderr, "compose: message type %ld from node %ld is %ld bytes, shorter than its header\n",
+            type, node, bytes);
+    exit(1);
+  }
+  memcpy(&h, msg, sizeof h);
+  if ((long)(sizeof h + (size_t)h.count * sizeof(QueuedPixel)) != bytes) {
+    fprintf(stderr, "compose: message type %ld from node %ld: %u pixels do not fill its %ld bytes\n",
+            type, node, h.count, bytes);
+    exit(1);
+  }
+  const QueuedPixel* q = (const QueuedPixel*)((const unsigned char*)msg + sizeof h);
+  uint32_t bad = 0;
+  for (uint32_t k = 0; k < h.count; k++) {
+    uint32_t pos = q[k].pos;
+    bad |= (uint32_t)((int64_t)pos >= screen_pixels);
+    pos = (int64_t)pos < screen_pixels ? pos : 0; /* never write off the screen */
+    pixel_t key = queued_key(&q[k]);
+    zbuf[pos] = pixel_min(zbuf[pos], key);
+  }
+  if (bad) {
+    fprintf(stderr, "compose: message type %ld from node %ld holds a pixel off the screen\n", type, node);
+    exit(1);
   }
   return h.count;
 }

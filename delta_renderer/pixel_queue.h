@@ -17,6 +17,7 @@
 struct PixelMsgHeader {
   uint32_t count;
   uint32_t flags;
+  uint32_t reserved; /* 0; makes the header one entry long, so queues can hold it in place */
 };
 
 struct QueuedPixel {
@@ -26,6 +27,7 @@ struct QueuedPixel {
 };
 
 static_assert(sizeof(QueuedPixel) == 12, "an active pixel travels as 12 bytes");
+static_assert(sizeof(PixelMsgHeader) == sizeof(QueuedPixel), "a header takes one entry's room");
 
 struct PixelMsgBuffer {
   unsigned char* bytes; /* header then max_count QueuedPixels */
@@ -60,11 +62,68 @@ static inline pixel_t queued_key(const QueuedPixel* q) {
   return ((pixel_t)q->z_bits << 32) | q->rgba;
 }
 
+/* Checks a received message's header against its length; ends the job on a malformed one.
+ * Returns its pixel count. */
+uint32_t pixel_msg_count(const void* msg, long bytes, long node, long type);
+
 /* Checks a received message (bytes long, from node) against the screen; on a malformed one
  * ends the job with a message. Returns its pixel count. */
 uint32_t pixel_msg_check(const void* msg, long bytes, int64_t screen_pixels, long node, long type);
 
 /* Depth-composite every pixel of a checked message into zbuf; returns pixels composed. */
 int64_t pixel_msg_compose(pixel_t* zbuf, const void* msg);
+
+/* An active-pixel queue (§4.5) kept as a run of ready-to-send messages in a store sized once:
+ * a header entry, up to chunk_max pixels, the next header, ... So sending a queue is handing
+ * its messages to isend as they lie, with no copy. */
+struct PixelQueue {
+  QueuedPixel* slots;   /* the queue's part of the store */
+  int64_t capacity;     /* entries (headers included) it may use */
+  int64_t used;         /* entries used */
+  int64_t chunk_start;  /* entry index of the current message's header, -1 before the first */
+  int32_t chunk_max;    /* pixels per message */
+};
+
+/* Entries a queue of up to pixels pixels needs, headers included. */
+static inline int64_t pixel_queue_entries(int64_t pixels, int32_t chunk_max) {
+  return pixels + pixels / chunk_max + 2;
+}
+static inline void pixel_queue_init(PixelQueue* q, QueuedPixel* slots, int64_t capacity, int32_t chunk_max) {
+  q->slots = slots;
+  q->capacity = capacity;
+  q->used = 0;
+  q->chunk_start = -1;
+  q->chunk_max = chunk_max;
+}
+static inline void pixel_queue_append(PixelQueue* q, uint32_t pos, pixel_t key) {
+  PixelMsgHeader* h = q->chunk_start >= 0 ? (PixelMsgHeader*)&q->slots[q->chunk_start] : 0;
+  if (!h || h->count == (uint32_t)q->chunk_max) {
+    q->chunk_start = q->used++;
+    h = (PixelMsgHeader*)&q->slots[q->chunk_start];
+    h->count = 0;
+    h->flags = 0;
+    h->reserved = 0;
+  }
+  QueuedPixel* e = &q->slots[q->used++];
+  e->pos = pos;
+  e->z_bits = (uint32_t)(key >> 32);
+  e->rgba = (uint32_t)key;
+  h->count++;
+}
+/* Makes sure the queue has at least one (possibly empty) message, so the last flag can go. */
+static inline void pixel_queue_close(PixelQueue* q) {
+  if (q->chunk_start < 0) {
+    q->chunk_start = q->used++;
+    PixelMsgHeader* h = (PixelMsgHeader*)&q->slots[q->chunk_start];
+    h->count = 0;
+    h->flags = 0;
+    h->reserved = 0;
+  }
+  ((PixelMsgHeader*)&q->slots[q->chunk_start])->flags |= PIXEL_MSG_LAST;
+}
+
+/* Checks and composites a received message in one pass (pixel_msg_check's messages). */
+int64_t pixel_msg_compose_checked(pixel_t* zbuf, const void* msg, long bytes, int64_t screen_pixels,
+                                  long node, long type);
 
 #endif

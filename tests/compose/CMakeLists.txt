@@ -1,8 +1,5 @@
 # tests/compose (issue 5): the composition contract, the region maps, the distribution, the gather.
 set(COMPOSE_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR})
-add_library(compose_synth STATIC synth.cpp)
-target_link_libraries(compose_synth PUBLIC delta_compose)
-target_include_directories(compose_synth PUBLIC ${COMPOSE_TEST_DIR})
 
 add_executable(compose_units compose_units.cpp)
 target_link_libraries(compose_units PRIVATE delta_compose)

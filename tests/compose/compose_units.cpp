@@ -182,13 +182,13 @@ static void test_bbox(void) {
 
 static void test_pixel_queue(void) {
   PixelMsgBuffer b;
-  CHECK(pmb_alloc(&b, 8) != 0, "a buffer without room for a pixel was accepted");
+  CHECK(pmb_alloc(&b, 12) != 0, "a buffer without room for a pixel was accepted");
   CHECK(pmb_alloc(&b, 4096) == 0, "alloc 4096");
-  CHECK(b.max_count == (4096 - 8) / 12, "max_count %d", b.max_count);
-  CHECK(!pmb_full(&b) && pmb_message_bytes(&b) == 8, "fresh buffer");
+  CHECK(b.max_count == (int)((4096 - sizeof(PixelMsgHeader)) / 12), "max_count %d", b.max_count);
+  CHECK(!pmb_full(&b) && pmb_message_bytes(&b) == (long)sizeof(PixelMsgHeader), "fresh buffer");
   for (int k = 0; k < b.max_count; k++) pmb_append(&b, (uint32_t)k, pixel_make(0.5f, (uint32_t)k));
   CHECK(pmb_full(&b), "full after max_count");
-  CHECK(pmb_message_bytes(&b) == 8 + 12L * b.max_count, "bytes %ld", pmb_message_bytes(&b));
+  CHECK(pmb_message_bytes(&b) == (long)sizeof(PixelMsgHeader) + 12L * b.max_count, "bytes %ld", pmb_message_bytes(&b));
   CHECK(pixel_msg_check(b.bytes, pmb_message_bytes(&b), 1 << 20, 1, 1) == (uint32_t)b.max_count, "check");
   pixel_t* img = (pixel_t*)malloc(sizeof(pixel_t) * b.max_count);
   for (int k = 0; k < b.max_count; k++) img[k] = k % 2 ? PIXEL_EMPTY : pixel_make(0.25f, 7);

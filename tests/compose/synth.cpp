@@ -25,7 +25,7 @@ int64_t synth_items(const SynthImage* s, int node) {
     case SYNTH_EMPTY: return 0;
     case SYNTH_FULL: return s->height;
     case SYNTH_SOME_EMPTY: return node % 2 == 0 ? 40 : 0;
-    case SYNTH_COVER38: return 400 / s->num_nodes + 1;
+    case SYNTH_COVER38: return node < SYNTH_COVER38_DISCS ? (SYNTH_COVER38_DISCS - 1 - node) / s->num_nodes + 1 : 0;
     default: return 40;
   }
 }
@@ -49,15 +49,19 @@ void synth_draw(const SynthImage* s, int node, int64_t first, int64_t count, pix
       }
       continue;
     }
-    /* ties: the disc's shape and depth do not depend on the node, its colour does */
-    uint32_t shape_node = s->kind == SYNTH_TIES ? 0u : (uint32_t)node;
-    uint32_t r0 = hash3(s->seed, shape_node, (uint32_t)item * 4 + 0);
-    uint32_t r1 = hash3(s->seed, shape_node, (uint32_t)item * 4 + 1);
-    uint32_t r2 = hash3(s->seed, shape_node, (uint32_t)item * 4 + 2);
-    uint32_t rc = hash3(s->seed, (uint32_t)node, (uint32_t)item * 4 + 3);
+    /* ties: the disc's shape and depth do not depend on the node, its colour does;
+     * cover38: one fixed set of discs dealt round the nodes, so the picture is the same on any
+     * node count */
+    uint32_t shape_node = s->kind == SYNTH_TIES || s->kind == SYNTH_COVER38 ? 0u : (uint32_t)node;
+    uint32_t colour_node = s->kind == SYNTH_COVER38 ? 0u : (uint32_t)node;
+    uint32_t disc = s->kind == SYNTH_COVER38 ? (uint32_t)(node + item * s->num_nodes) : (uint32_t)item;
+    uint32_t r0 = hash3(s->seed, shape_node, disc * 4 + 0);
+    uint32_t r1 = hash3(s->seed, shape_node, disc * 4 + 1);
+    uint32_t r2 = hash3(s->seed, shape_node, disc * 4 + 2);
+    uint32_t rc = hash3(s->seed, colour_node, disc * 4 + 3);
     float cx = unit(r0) * w, cy = unit(r1) * h;
     float scale = (float)(w < h ? w : h);
-    float radius = s->kind == SYNTH_COVER38 ? scale * 0.05f : scale * (0.02f + 0.12f * unit(r2));
+    float radius = s->kind == SYNTH_COVER38 ? scale * SYNTH_COVER38_RADIUS : scale * (0.02f + 0.12f * unit(r2));
     float z0 = 0.1f + 0.8f * unit(r2 ^ 0x5bd1e995u);
     float slope = (unit(rc) - 0.5f) * 0.2f / (radius + 1.0f);
     int x0 = (int)floorf(cx - radius), x1 = (int)ceilf(cx + radius);

@@ -18,9 +18,13 @@ enum SynthKind {
   SYNTH_FULL,      /* every pixel drawn on every node, one item per scanline */
   SYNTH_TIES,      /* every node draws the same discs at the same depths, colours differ */
   SYNTH_SOME_EMPTY,/* blobs on even nodes only */
-  SYNTH_COVER38,   /* discs covering about 38% of the screen in all (the benchmark's images) */
+  SYNTH_COVER38,   /* SYNTH_COVER38_DISCS discs dealt round the nodes, covering about 38% of
+                      the screen in all (the benchmark's images, IceT's coverage) */
   SYNTH_KINDS
 };
+
+#define SYNTH_COVER38_DISCS 64
+#define SYNTH_COVER38_RADIUS 0.05f /* of the screen's side */
 
 const char* synth_kind_name(int kind);
 

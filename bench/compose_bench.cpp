@@ -1,0 +1,150 @@
+/* compose_bench.cpp: composition time per frame of each scheme of §4 on this machine, on the
+ * same synthetic frame for every scheme and node count: SYNTH_COVER38's discs (about 38% of the
+ * screen covered in all, as in the IceT figures the issue quotes) dealt round the nodes.
+ *
+ * Per scheme: Comp = from a gsync'ed start to this node's region composed, the maximum over
+ * nodes, median and best of --reps frames; Total = drawing the sub-image (the fake renderer)
+ * plus composing, which is where DPFS/DPFSL's overlap shows; pixels and bytes sent per node per
+ * frame. Prints figures; never fails on speed.
+ *
+ *   mpirun -np N compose_bench [--res 512] [--reps 40] [--buffer-bytes 4096] [--poll-every 30]
+ *                              [--mesh RxC]
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "compose.h"
+#include "logical_mesh.h"
+#include "nx.h"
+#include "synth.h"
+
+static int cmp_double(const void* a, const void* b) {
+  double x = *(const double*)a, y = *(const double*)b;
+  return x < y ? -1 : x > y;
+}
+
+struct ChunkUser {
+  const SynthImage* img;
+  int node;
+  ComposeContext* ctx;
+};
+
+static void draw_chunk(void* user, int64_t first, int64_t count, pixel_t* zbuf) {
+  ChunkUser* u = (ChunkUser*)user;
+  synth_draw(u->img, u->node, first, count, zbuf, u->ctx);
+}
+
+int main(int argc, char** argv) {
+  nx_init(&argc, &argv);
+  const int nodes = (int)numnodes(), me = (int)mynode();
+  int res = 512, reps = 40, buffer_bytes = COMPOSE_DEFAULT_BUFFER_BYTES, poll_every = COMPOSE_DEFAULT_POLL_EVERY;
+  for (int k = 1; k + 1 < argc; k += 2) {
+    if (strcmp(argv[k], "--res") == 0) res = atoi(argv[k + 1]);
+    else if (strcmp(argv[k], "--reps") == 0) reps = atoi(argv[k + 1]);
+    else if (strcmp(argv[k], "--buffer-bytes") == 0) buffer_bytes = atoi(argv[k + 1]);
+    else if (strcmp(argv[k], "--poll-every") == 0) poll_every = atoi(argv[k + 1]);
+    else if (strcmp(argv[k], "--mesh") == 0) continue;
+    else {
+      if (me == 0) fprintf(stderr, "compose_bench: unknown option %s\n", argv[k]);
+      return 2;
+    }
+  }
+  if (res < 8 || reps < 1) {
+    if (me == 0) fprintf(stderr, "compose_bench: --res at least 8, --reps at least 1\n");
+    return 2;
+  }
+  LogicalMesh mesh = mesh_from_args(argc, argv);
+  const int64_t z = (int64_t)res * res;
+  SynthImage img = {SYNTH_COVER38, 7u, res, res, nodes};
+  pixel_t* zbuf = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
+  pixel_t* image = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
+  double* comp = (double*)malloc(sizeof(double) * reps);
+  double* total = (double*)malloc(sizeof(double) * reps);
+  /* coverage of the whole frame, and of this node's sub-image */
+  for (int64_t t = 0; t < z; t++) image[t] = PIXEL_EMPTY;
+  for (int n = 0; n < nodes; n++) synth_draw(&img, n, 0, synth_items(&img, n), image, NULL);
+  double coverage = (double)compose_count_active(image, z) / (double)z;
+  for (int64_t t = 0; t < z; t++) image[t] = PIXEL_EMPTY;
+  synth_draw(&img, me, 0, synth_items(&img, me), image, NULL);
+  if (me == 0) {
+    printf("compose_bench: %d ranks, mesh %ld x %ld, %d x %d, %.1f%% of the screen covered, %d frames per scheme,"
+           " buffer %d bytes, poll every %d items\n",
+           nodes, mesh.rows, mesh.columns, res, res, coverage * 100.0, reps, buffer_bytes, poll_every);
+    printf("%-6s %12s %12s %12s %14s %14s %10s\n", "scheme", "comp med ms", "comp min ms", "total med ms",
+           "pixels/node", "bytes/node", "msgs/node");
+  }
+  double dpfl_comp = 0, pp_comp = 0;
+  for (int scheme = 0; scheme < SCHEME_COUNT; scheme++) {
+    ComposeOptions opt;
+    compose_options_default(&opt);
+    opt.scheme = scheme;
+    opt.width = opt.height = res;
+    opt.rows = (int)mesh.rows;
+    opt.cols = (int)mesh.columns;
+    opt.buffer_bytes = buffer_bytes;
+    opt.poll_every = poll_every;
+    ComposeContext ctx;
+    char err[256];
+    if (compose_init(&ctx, &opt, nodes, me, err, sizeof err) != 0) {
+      if (me == 0) printf("%-6s %s\n", compose_scheme_name(scheme), err);
+      continue;
+    }
+    const int overlapped = compose_scheme_overlaps_rendering(scheme);
+    long sent[3] = {0, 0, 0}, work[3];
+    for (int rep = 0; rep < reps + 2; rep++) { /* two warm-up frames */
+      double c_time, t_time;
+      /* Comp alone, the sub-image ready */
+      memcpy(zbuf, image, (size_t)z * sizeof(pixel_t));
+      gsync();
+      double t0 = dclock();
+      compose_frame(&ctx, zbuf);
+      c_time = dclock() - t0;
+      if (rep == reps + 1) {
+        sent[0] = (long)(ctx.counters.pixels_sent[0] + ctx.counters.pixels_sent[1]);
+        sent[1] = (long)(ctx.counters.bytes_sent[0] + ctx.counters.bytes_sent[1]);
+        sent[2] = (long)(ctx.counters.messages_sent[0] + ctx.counters.messages_sent[1]);
+      }
+      /* Total: draw and compose (DPFS/DPFSL overlapped) */
+      for (int64_t t = 0; t < z; t++) zbuf[t] = PIXEL_EMPTY;
+      gsync();
+      t0 = dclock();
+      if (overlapped) {
+        ChunkUser u = {&img, me, &ctx};
+        double rend_end;
+        compose_counters_clear(&ctx.counters);
+        compose_dpfs_frame(&ctx, zbuf, synth_items(&img, me), draw_chunk, &u, &rend_end);
+      } else {
+        synth_draw(&img, me, 0, synth_items(&img, me), zbuf, NULL);
+        compose_frame(&ctx, zbuf);
+      }
+      t_time = dclock() - t0;
+      double m[2] = {c_time, t_time}, mw[2];
+      gdhigh(m, 2, mw);
+      if (rep >= 2) {
+        comp[rep - 2] = m[0];
+        total[rep - 2] = m[1];
+      }
+    }
+    gisum(sent, 3, work);
+    qsort(comp, reps, sizeof(double), cmp_double);
+    qsort(total, reps, sizeof(double), cmp_double);
+    if (me == 0)
+      printf("%-6s %12.3f %12.3f %12.3f %14.0f %14.0f %10.1f\n", compose_scheme_name(scheme), comp[reps / 2] * 1e3,
+             comp[0] * 1e3, total[reps / 2] * 1e3, (double)sent[0] / nodes, (double)sent[1] / nodes,
+             (double)sent[2] / nodes);
+    if (scheme == SCHEME_DPFL) dpfl_comp = comp[reps / 2];
+    if (scheme == SCHEME_PP) pp_comp = comp[reps / 2];
+    compose_free(&ctx);
+  }
+  if (me == 0) {
+    const double icet = nodes <= 2 ? 1.0 : nodes <= 4 ? 1.9 : 3.3;
+    printf("DPFL comp %.3f ms vs IceT's best %.1f ms (issue's figure for %d ranks); PP / DPFL = %.1fx\n",
+           dpfl_comp * 1e3, icet, nodes <= 2 ? 2 : nodes <= 4 ? 4 : 8, dpfl_comp > 0 ? pp_comp / dpfl_comp : 0.0);
+  }
+  free(zbuf);
+  free(image);
+  free(comp);
+  free(total);
+  return 0;
+}

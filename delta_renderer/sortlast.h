@@ -1,0 +1,39 @@
+/* sortlast.h: the N-node frame driver of the sort-last renderer: §3.1's distribution, then per
+ * frame §3.2's rendering of the local share into a full-screen Z-buffer, §4's composition by the
+ * chosen scheme and §5's gather to node 0, timed as DESIGN.md's Timing says: Rend (rendering and
+ * packing for composition), Comp (the rest until the image is composed), Total, each the
+ * maximum over nodes after a gsync'ed frame start, averaged over the frames; the gather and the
+ * input timed apart. */
+#ifndef DELTA_SORTLAST_H
+#define DELTA_SORTLAST_H
+
+#include <stddef.h>
+
+#include "compose.h"
+#include "options.h"
+
+struct SortlastOptions {
+  int scheme;               /* --scheme (default dpfsl, the paper's final version) */
+  char mesh[64];            /* --mesh RxC; "" = nx's default shape for numnodes() */
+  int distribute;           /* --distribute (default group-interleave) */
+  int buffer_bytes;         /* --buffer-bytes (4096) */
+  int poll_every;           /* --poll-every (30) */
+  int check;                /* --check: node 0 renders each frame alone and compares */
+  char report[OPTIONS_PATH_LEN];    /* --report FILE.json */
+  char dump_dir[OPTIONS_PATH_LEN];  /* --dump-subimages DIR */
+  int any_given;            /* one of these options appeared */
+};
+
+void sortlast_options_default(SortlastOptions* so);
+
+/* An OptionHook (options.h) for the options above; user is a SortlastOptions*. */
+int sortlast_option_hook(const char* option, const char* value, void* user, char* err, size_t errlen);
+
+/* Usage lines of the options above. */
+void sortlast_usage(FILE* f);
+
+/* Collective: runs the zoom-in on numnodes() nodes. Returns the process exit status (0 fine,
+ * 1 failure or a --check difference, 2 bad use); every node returns the same. */
+int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const char* program);
+
+#endif
