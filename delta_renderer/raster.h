@@ -50,9 +50,11 @@ static inline int64_t raster_area2(const int32_t x[3], const int32_t y[3]) {
 }
 
 /* Pixel-centre bounding box of the snapped triangle, clamped to the screen. 0 when it holds no
- * pixel centre (the triangle then can produce no fragment). */
+ * pixel centre (the triangle then can produce no fragment). The fixed-point box goes to
+ * xmin..ymax. Branch-free, so that it can run for every triangle. */
 static inline int raster_bbox(const int32_t x[3], const int32_t y[3], int width, int height,
-                              int* i0, int* i1, int* j0, int* j1) {
+                              int32_t* i0, int32_t* i1, int32_t* j0, int32_t* j1, int32_t* xmin_out,
+                              int32_t* xmax_out, int32_t* ymin_out, int32_t* ymax_out) {
   int32_t xmin = x[0], xmax = x[0], ymin = y[0], ymax = y[0];
   xmin = x[1] < xmin ? x[1] : xmin; xmax = x[1] > xmax ? x[1] : xmax;
   xmin = x[2] < xmin ? x[2] : xmin; xmax = x[2] > xmax ? x[2] : xmax;
@@ -68,12 +70,115 @@ static inline int raster_bbox(const int32_t x[3], const int32_t y[3], int width,
   b = b > width - 1 ? width - 1 : b;
   d = d > height - 1 ? height - 1 : d;
   *i0 = a; *i1 = b; *j0 = c; *j1 = d;
-  return a <= b && c <= d;
+  *xmin_out = xmin; *xmax_out = xmax; *ymin_out = ymin; *ymax_out = ymax;
+  return (a <= b) & (c <= d);
 }
 
 static inline uint32_t raster_channel(float v) {
-  v = v < 0.0f ? 0.0f : (v > 255.0f ? 255.0f : v);
+  v = v > 0.0f ? v : 0.0f; /* the forms of maxss / minss */
+  v = v < 255.0f ? v : 255.0f;
   return (uint32_t)(v + 0.5f);
+}
+
+/* The three edge functions at the centre of pixel (i0, j0) and their steps per pixel. Edge k runs
+ * from vertex k+1 to k+2 (opposite vertex k) and is >= 0 inside a counter-clockwise triangle. */
+struct EdgeSetup {
+  int64_t value[3];          /* at the centre of (i0, j0) */
+  int64_t step_x[3], step_y[3];
+  int64_t bias[3];           /* 0 for a top-left edge (keeps centres on it), -1 otherwise */
+};
+
+static inline void raster_edge(const RasterTriangle* t, int k, int a, int b, int32_t px0,
+                               int32_t py0, EdgeSetup* es) {
+  const int64_t dx = (int64_t)t->x[b] - t->x[a], dy = (int64_t)t->y[b] - t->y[a];
+  es->step_x[k] = -dy * RASTER_ONE;
+  es->step_y[k] = dx * RASTER_ONE;
+  es->value[k] = dx * (py0 - t->y[a]) - dy * (px0 - t->x[a]);
+  es->bias[k] = -(int64_t)!((dy < 0) | ((dy == 0) & (dx < 0))); /* top-left: going down, or left */
+}
+
+static inline void raster_edges(const RasterTriangle* t, int i0, int j0, EdgeSetup* es) {
+  const int32_t px0 = i0 * RASTER_ONE + RASTER_HALF, py0 = j0 * RASTER_ONE + RASTER_HALF;
+  raster_edge(t, 0, 1, 2, px0, py0, es);
+  raster_edge(t, 1, 2, 0, px0, py0, es);
+  raster_edge(t, 2, 0, 1, px0, py0, es);
+}
+
+/* Boxes of at most RASTER_SMALL x RASTER_SMALL pixel centres take the small path: their
+ * coverage is worked out for all 16 centres at once, without a branch. Such a triangle spans
+ * less than 5 pixels = 1280 fixed-point units each way, so its edge functions at those centres
+ * are below 2 * 1280^2 < 2^22 in magnitude and 32-bit lanes hold them exactly. */
+#define RASTER_SMALL 4
+
+typedef int32_t raster_v4i __attribute__((vector_size(16)));
+
+/* Which centres of the box are covered: bit dj * 4 + di for pixel (i0 + di, j0 + dj), only within
+ * the box (nx, ny = its width and height, 1 to 4). */
+static inline unsigned raster_cover_small(const EdgeSetup* es, int nx, int ny) {
+  const raster_v4i column = {0, 1, 2, 3};
+  const raster_v4i lane_bit = {1, 2, 4, 8};
+  const raster_v4i in_box = column < nx; /* -1 where di < nx */
+  raster_v4i e0 = (int32_t)(es->value[0] + es->bias[0]) + column * (int32_t)es->step_x[0];
+  raster_v4i e1 = (int32_t)(es->value[1] + es->bias[1]) + column * (int32_t)es->step_x[1];
+  raster_v4i e2 = (int32_t)(es->value[2] + es->bias[2]) + column * (int32_t)es->step_x[2];
+  const int32_t sy0 = (int32_t)es->step_y[0], sy1 = (int32_t)es->step_y[1], sy2 = (int32_t)es->step_y[2];
+  unsigned mask = 0;
+  for (int dj = 0; dj < RASTER_SMALL; dj++) {
+    const raster_v4i inside = ((e0 | e1 | e2) >= 0) & in_box; /* -1 where covered */
+    const raster_v4i bits = inside & lane_bit;
+    const unsigned row = (unsigned)(bits[0] | bits[1] | bits[2] | bits[3]);
+    mask |= (dj < ny ? row : 0u) << (4 * dj);
+    e0 += sy0;
+    e1 += sy1;
+    e2 += sy2;
+  }
+  return mask;
+}
+
+/* One covered fragment at column i, window row j, edge values e: depth test and write. */
+static inline __attribute__((always_inline)) void raster_fragment(
+    const RasterTriangle* t, float inv_area, int64_t e0, int64_t e1, int64_t e2, int i, int j,
+    ZBuffer* zbuf, PixelSink* sink, const int with_sink, int64_t* written, int64_t* emitted) {
+  const float b0 = (float)e0 * inv_area, b1 = (float)e1 * inv_area, b2 = (float)e2 * inv_area;
+  const float z = t->z[0] * b0 + t->z[1] * b1 + t->z[2] * b2;
+  uint32_t zbits;
+  memcpy(&zbits, &z, sizeof zbits);
+  const size_t index = (size_t)(zbuf->height - 1 - j) * zbuf->width + i;
+  pixel_t* pixel = zbuf->pixels + index;
+  /* 0 <= z < 1 (a negative z has the sign bit and fails too), and not behind the pixel: the
+   * colour is worked out only for a fragment that can win */
+  if (zbits < 0x3F800000u && zbits <= (uint32_t)(*pixel >> 32)) {
+    const uint32_t r = raster_channel(t->rgb[0][0] * b0 + t->rgb[1][0] * b1 + t->rgb[2][0] * b2);
+    const uint32_t g = raster_channel(t->rgb[0][1] * b0 + t->rgb[1][1] * b1 + t->rgb[2][1] * b2);
+    const uint32_t bl = raster_channel(t->rgb[0][2] * b0 + t->rgb[1][2] * b1 + t->rgb[2][2] * b2);
+    const pixel_t key = ((pixel_t)zbits << 32) | pack_rgba8(r, g, bl, 255);
+    if (key < *pixel) {
+      *pixel = key;
+      (*written)++;
+      if (with_sink && sink->remote_mask[index]) {
+        sink->emit(sink, (uint32_t)index, key);
+        (*emitted)++;
+      }
+    }
+  }
+}
+
+/* A triangle whose box is at most RASTER_SMALL x RASTER_SMALL, with its covered centres in mask
+ * (raster_cover_small): only those are visited. */
+static inline __attribute__((always_inline)) void raster_small(
+    const RasterTriangle* t, const EdgeSetup* es, unsigned mask, int i0, int j0, ZBuffer* zbuf,
+    PixelSink* sink, const int with_sink, int64_t* fragments, int64_t* written, int64_t* emitted) {
+  const float inv_area = 1.0f / (float)t->area2;
+  while (mask) {
+    const int bit = __builtin_ctz(mask);
+    mask &= mask - 1;
+    const int di = bit & 3, dj = bit >> 2;
+    const int64_t e0 = es->value[0] + di * es->step_x[0] + dj * es->step_y[0];
+    const int64_t e1 = es->value[1] + di * es->step_x[1] + dj * es->step_y[1];
+    const int64_t e2 = es->value[2] + di * es->step_x[2] + dj * es->step_y[2];
+    (*fragments)++;
+    raster_fragment(t, inv_area, e0, e1, e2, i0 + di, j0 + dj, zbuf, sink, with_sink, written, emitted);
+  }
 }
 
 /* Scan-convert t over the pixel box [i0,i1] x [j0,j1] (from raster_bbox). with_sink is a
@@ -81,62 +186,26 @@ static inline uint32_t raster_channel(float v) {
 static inline __attribute__((always_inline)) void raster_scan(
     const RasterTriangle* t, int i0, int i1, int j0, int j1, ZBuffer* zbuf, PixelSink* sink,
     const int with_sink, int64_t* fragments, int64_t* written, int64_t* emitted) {
-  int64_t step_x[3], step_y[3], row_value[3];
-  int64_t bias[3];
-  const int32_t px0 = i0 * RASTER_ONE + RASTER_HALF, py0 = j0 * RASTER_ONE + RASTER_HALF;
-  for (int k = 0; k < 3; k++) {
-    const int a = (k + 1) % 3, b = (k + 2) % 3; /* edge a -> b, opposite vertex k */
-    int64_t dx = (int64_t)t->x[b] - t->x[a], dy = (int64_t)t->y[b] - t->y[a];
-    step_x[k] = -dy * RASTER_ONE;
-    step_y[k] = dx * RASTER_ONE;
-    row_value[k] = dx * (py0 - t->y[a]) - dy * (px0 - t->x[a]);
-    bias[k] = (dy < 0 || (dy == 0 && dx < 0)) ? 0 : -1; /* top-left edges keep their centres */
-  }
+  EdgeSetup es;
+  raster_edges(t, i0, j0, &es);
   const float inv_area = 1.0f / (float)t->area2;
-  const int width = zbuf->width, height = zbuf->height;
-  pixel_t* pixels = zbuf->pixels;
-  int64_t n_frag = 0, n_written = 0, n_emitted = 0;
+  int64_t n_frag = 0;
   for (int j = j0; j <= j1; j++) {
-    int64_t e0 = row_value[0], e1 = row_value[1], e2 = row_value[2];
-    pixel_t* row = pixels + (size_t)(height - 1 - j) * width;
+    int64_t e0 = es.value[0], e1 = es.value[1], e2 = es.value[2];
     for (int i = i0; i <= i1; i++) {
-      if (((e0 + bias[0]) | (e1 + bias[1]) | (e2 + bias[2])) >= 0) {
-        float b0 = (float)e0 * inv_area, b1 = (float)e1 * inv_area, b2 = (float)e2 * inv_area;
-        float z = t->z[0] * b0 + t->z[1] * b1 + t->z[2] * b2;
-        uint32_t zbits;
-        memcpy(&zbits, &z, sizeof zbits);
+      if (((e0 + es.bias[0]) | (e1 + es.bias[1]) | (e2 + es.bias[2])) >= 0) {
         n_frag++;
-        /* 0 <= z < 1 (a negative z has the sign bit and fails too), and not behind the pixel:
-         * the colour is worked out only for a fragment that can win */
-        if (zbits < 0x3F800000u && zbits <= (uint32_t)(row[i] >> 32)) {
-          uint32_t r = raster_channel(t->rgb[0][0] * b0 + t->rgb[1][0] * b1 + t->rgb[2][0] * b2);
-          uint32_t g = raster_channel(t->rgb[0][1] * b0 + t->rgb[1][1] * b1 + t->rgb[2][1] * b2);
-          uint32_t bl = raster_channel(t->rgb[0][2] * b0 + t->rgb[1][2] * b1 + t->rgb[2][2] * b2);
-          pixel_t key = ((pixel_t)zbits << 32) | pack_rgba8(r, g, bl, 255);
-          if (key < row[i]) {
-            row[i] = key;
-            n_written++;
-            if (with_sink) {
-              uint32_t index = (uint32_t)((size_t)(height - 1 - j) * width + i);
-              if (sink->remote_mask[index]) {
-                sink->emit(sink, index, key);
-                n_emitted++;
-              }
-            }
-          }
-        }
+        raster_fragment(t, inv_area, e0, e1, e2, i, j, zbuf, sink, with_sink, written, emitted);
       }
-      e0 += step_x[0];
-      e1 += step_x[1];
-      e2 += step_x[2];
+      e0 += es.step_x[0];
+      e1 += es.step_x[1];
+      e2 += es.step_x[2];
     }
-    row_value[0] += step_y[0];
-    row_value[1] += step_y[1];
-    row_value[2] += step_y[2];
+    es.value[0] += es.step_y[0];
+    es.value[1] += es.step_y[1];
+    es.value[2] += es.step_y[2];
   }
   *fragments += n_frag;
-  *written += n_written;
-  *emitted += n_emitted;
 }
 
 #endif

@@ -92,11 +92,17 @@ static unsigned classify(const float clip[3][4]) {
   return out_all ? CLIP_REJECT : guard_any;
 }
 
-/* The snapped triangle lies wholly beyond one edge of the screen. */
-static inline int off_screen(const int32_t x[3], const int32_t y[3], int width, int height) {
-  const int32_t xw = width * RASTER_ONE, yh = height * RASTER_ONE;
-  return (x[0] < 0 && x[1] < 0 && x[2] < 0) || (x[0] > xw && x[1] > xw && x[2] > xw) ||
-         (y[0] < 0 && y[1] < 0 && y[2] < 0) || (y[0] > yh && y[1] > yh && y[2] > yh);
+
+/* Step 1: the face normal (v1 - v0) x (v2 - v0), not normalised. */
+static inline void face_normal(const Triangle* tri, float normal[3]) {
+  const float* p0 = tri->v[0];
+  const float* p1 = tri->v[1];
+  const float* p2 = tri->v[2];
+  const float ax = p1[0] - p0[0], ay = p1[1] - p0[1], az = p1[2] - p0[2];
+  const float bx = p2[0] - p0[0], by = p2[1] - p0[1], bz = p2[2] - p0[2];
+  normal[0] = ay * bz - az * by;
+  normal[1] = az * bx - ax * bz;
+  normal[2] = ax * by - ay * bx;
 }
 
 /* A triangle that needed clipping: light, clip, then each piece of the fan like any triangle. */
@@ -163,7 +169,10 @@ static void render_clipped(const FrameSetup* setup, const WindowMap* map, const 
   int drew = 0;
   for (int p = 0; p < num_pieces; p++) {
     int i0, i1, j0, j1;
-    if (!raster_bbox(pieces[p].x, pieces[p].y, zbuf->width, zbuf->height, &i0, &i1, &j0, &j1)) continue;
+    int32_t xmin, xmax, ymin, ymax;
+    if (!raster_bbox(pieces[p].x, pieces[p].y, zbuf->width, zbuf->height, &i0, &i1, &j0, &j1, &xmin,
+                     &xmax, &ymin, &ymax))
+      continue;
     drew = 1;
     if (sink)
       raster_scan(&pieces[p], i0, i1, j0, j1, zbuf, sink, 1, &s->fragments, &s->fragments_written,
@@ -178,12 +187,29 @@ static void render_clipped(const FrameSetup* setup, const WindowMap* map, const 
     s->no_pixel++;
 }
 
+/* Triangles are taken in blocks: each pass over a block keeps the survivors of its test in a
+ * compacted list without a branch (the index is always written, the count advanced by 0 or 1),
+ * so the outcomes of the back-face and "covers a pixel centre" tests, which no branch predictor
+ * can guess, cost no mispredicted branches. */
+#define RENDER_BLOCK 128
+
+/* A triangle that will produce fragments, between the snap and the lighting. */
+struct Candidate {
+  RasterTriangle tri;     /* snapped, counter-clockwise; colours filled by the lighting */
+  EdgeSetup edges;        /* at the centre of (i0, j0) */
+  int32_t i0, i1, j0, j1; /* pixel-centre box */
+  int32_t index;          /* in the block */
+  int32_t v1;             /* scene vertex at raster vertex 1 (2 when the order was flipped) */
+  int32_t small;          /* box of at most RASTER_SMALL x RASTER_SMALL pixels */
+  uint32_t mask;          /* then: its covered centres (raster_cover_small) */
+};
+
 static inline __attribute__((always_inline)) void render_loop(const FrameSetup* setup,
                                                               const Triangle* tris, long count,
                                                               ZBuffer* zbuf, PixelSink* sink,
                                                               RenderStats* stats,
                                                               const int with_sink) {
-  RenderStats s;
+  RenderStats s; /* the clipped path's counts */
   render_stats_clear(&s);
   WindowMap map;
   window_map_init(setup, &map);
@@ -196,106 +222,145 @@ static inline __attribute__((always_inline)) void render_loop(const FrameSetup* 
   const v4f round_magic = {SNAP_ROUND_MAGIC, SNAP_ROUND_MAGIC, 0.0f, 0.0f};
   const v4f one = {1.0f, 1.0f, 1.0f, 1.0f};
   const float ex = setup->eye_world[0], ey = setup->eye_world[1], ez = setup->eye_world[2];
-  const int cull = setup->cull_backfaces;
+  const int cull = setup->cull_backfaces != 0;
   const int discard = setup->subpixel_mode == SUBPIXEL_DISCARD;
   const int geometry_only = setup->geometry_only;
   const int width = zbuf->width, height = zbuf->height;
-  s.triangles_in = count;
+  const int32_t screen_x = width * RASTER_ONE, screen_y = height * RASTER_ONE;
   /* counters in locals (registers), not in s, whose address the clipped path takes */
   int64_t n_culled = 0, n_rejected = 0, n_subpixel = 0, n_subpixel_discarded = 0, n_no_pixel = 0;
   int64_t n_rasterised = 0, n_fragments = 0, n_written = 0, n_emitted = 0, area_count = 0;
   int64_t area_fixed = 0; /* sum of area2, exact */
+  int32_t front[RENDER_BLOCK], covering[RENDER_BLOCK];
+  Candidate cand[RENDER_BLOCK];
 
-  for (long t = 0; t < count; t++) {
-    const Triangle* tri = &tris[t];
-    const float* p0 = tri->v[0];
-    const float* p1 = tri->v[1];
-    const float* p2 = tri->v[2];
-    /* 1: face normal */
-    const float ax = p1[0] - p0[0], ay = p1[1] - p0[1], az = p1[2] - p0[2];
-    const float bx = p2[0] - p0[0], by = p2[1] - p0[1], bz = p2[2] - p0[2];
-    float normal[3] = {ay * bz - az * by, az * bx - ax * bz, ax * by - ay * bx};
-    /* 2: back-face culling, seen from the eye (exact for perspective) */
-    const float facing = normal[0] * (ex - p0[0]) + normal[1] * (ey - p0[1]) + normal[2] * (ez - p0[2]);
-    if (cull && !(facing > 0.0f)) {
-      n_culled++;
-      continue;
+  for (long base = 0; base < count; base += RENDER_BLOCK) {
+    const Triangle* block = tris + base;
+    const int n = count - base < RENDER_BLOCK ? (int)(count - base) : RENDER_BLOCK;
+
+    /* 1-2: face normal, back-face culling seen from the eye (exact for perspective) */
+    int num_front = 0;
+    for (int i = 0; i < n; i++) {
+      const float* p0 = block[i].v[0];
+      const float* p1 = block[i].v[1];
+      const float* p2 = block[i].v[2];
+      const float ax = p1[0] - p0[0], ay = p1[1] - p0[1], az = p1[2] - p0[2];
+      const float bx = p2[0] - p0[0], by = p2[1] - p0[1], bz = p2[2] - p0[2];
+      const float nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
+      const float facing = nx * (ex - p0[0]) + ny * (ey - p0[1]) + nz * (ez - p0[2]);
+      front[num_front] = i;
+      num_front += (!cull) | (facing > 0.0f);
     }
-    /* 4: perspective transformation, a vertex per 4-wide vector (x, y, z, w) */
-    v4f clip[3];
-    for (int k = 0; k < 3; k++) {
-      const float* p = tri->v[k];
-      clip[k] = col0 * p[0] + col1 * p[1] + col2 * p[2] + col3;
-    }
-    /* 5: inside the guard band and between near and far (which implies w > 0) -> accepted */
-    v4i inside = v4_inside(clip[0], guard_limit) & v4_inside(clip[1], guard_limit) & v4_inside(clip[2], guard_limit);
-    if (!(inside[0] & inside[1] & inside[2] & inside[3])) {
-      float clip_xyzw[3][4];
-      memcpy(clip_xyzw, clip, sizeof clip_xyzw);
-      unsigned planes = classify(clip_xyzw);
-      if (planes == CLIP_REJECT) {
-        s.rejected++;
-      } else {
-        s.clipped++;
-        render_clipped(setup, &map, tri, normal, clip_xyzw, planes, zbuf, with_sink ? sink : 0, &s);
+    n_culled += n - num_front;
+
+    /* 4-5: transformation, classification, snap, subpixel rule, pixel-centre box */
+    int num_cand = 0;
+    for (int f = 0; f < num_front; f++) {
+      const int i = front[f];
+      const Triangle* tri = &block[i];
+      v4f clip[3];
+      for (int k = 0; k < 3; k++) {
+        const float* p = tri->v[k];
+        clip[k] = col0 * p[0] + col1 * p[1] + col2 * p[2] + col3;
       }
-      continue;
-    }
-    /* the snap: perspective divide, viewport, round to fixed point; window depth */
-    int32_t sx[3], sy[3];
-    float sz[3];
-    for (int k = 0; k < 3; k++) {
-      const v4f w = {clip[k][3], clip[k][3], clip[k][3], clip[k][3]};
-      const v4f window = clip[k] * (one / w) * window_scale + window_offset;
-      const v4f rounded = (window + round_magic) - round_magic;
-      sx[k] = (int32_t)rounded[0];
-      sy[k] = (int32_t)rounded[1];
-      sz[k] = window[2];
-    }
-    int64_t area2 = raster_area2(sx, sy);
-    int v1 = 1, v2 = 2; /* which scene vertex sits at raster vertex 1 and 2 */
-    if (area2 <= 0) {
-      if (cull || area2 == 0) { /* snapped to a line, or flipped by the snap */
-        n_no_pixel++;
+      /* inside the guard band and between near and far (which implies w > 0) -> accepted */
+      v4i inside = v4_inside(clip[0], guard_limit) & v4_inside(clip[1], guard_limit) & v4_inside(clip[2], guard_limit);
+      if (!(inside[0] & inside[1] & inside[2] & inside[3])) {
+        float clip_xyzw[3][4];
+        memcpy(clip_xyzw, clip, sizeof clip_xyzw);
+        unsigned planes = classify(clip_xyzw);
+        if (planes == CLIP_REJECT) {
+          s.rejected++;
+        } else {
+          s.clipped++;
+          float normal[3];
+          face_normal(tri, normal);
+          render_clipped(setup, &map, tri, normal, clip_xyzw, planes, zbuf, with_sink ? sink : 0, &s);
+        }
         continue;
       }
-      area2 = -area2;
-      v1 = 2;
-      v2 = 1;
+      /* the snap: perspective divide, viewport, round to fixed point; window depth */
+      int32_t sx[3], sy[3];
+      float sz[3];
+      for (int k = 0; k < 3; k++) {
+        const v4f w = {clip[k][3], clip[k][3], clip[k][3], clip[k][3]};
+        const v4f window = clip[k] * (one / w) * window_scale + window_offset;
+        const v4f rounded = (window + round_magic) - round_magic;
+        sx[k] = (int32_t)rounded[0];
+        sy[k] = (int32_t)rounded[1];
+        sz[k] = window[2];
+      }
+      const int64_t area2 = raster_area2(sx, sy);
+      /* culling on: only counter-clockwise survives the snap; off: clockwise is flipped */
+      const int flip = area2 < 0;
+      const int64_t area_abs = flip ? -area2 : area2;
+      int keep = cull ? area2 > 0 : area2 != 0;
+      area_fixed += keep ? area_abs : 0;
+      area_count += keep;
+      const int subpixel = keep & (area_abs < SUBPIXEL_AREA2);
+      n_subpixel += subpixel;
+      const int dropped = subpixel & discard;
+      n_subpixel_discarded += dropped;
+      n_no_pixel += !keep;
+      keep &= !dropped;
+      const int v1 = flip ? 2 : 1, v2 = 3 - v1;
+      Candidate* c = &cand[num_cand];
+      RasterTriangle* rt = &c->tri;
+      rt->x[0] = sx[0]; rt->y[0] = sy[0]; rt->z[0] = sz[0];
+      rt->x[1] = sx[v1]; rt->y[1] = sy[v1]; rt->z[1] = sz[v1];
+      rt->x[2] = sx[v2]; rt->y[2] = sy[v2]; rt->z[2] = sz[v2];
+      rt->area2 = area_abs;
+      c->index = i;
+      c->v1 = v1;
+      int32_t xmin, xmax, ymin, ymax;
+      const int has_pixel = raster_bbox(rt->x, rt->y, width, height, &c->i0, &c->i1, &c->j0, &c->j1,
+                                        &xmin, &xmax, &ymin, &ymax);
+      const int off = (xmax < 0) | (xmin > screen_x) | (ymax < 0) | (ymin > screen_y);
+      const int beyond = (!has_pixel) & off;
+      n_rejected += keep & beyond;
+      n_no_pixel += keep & (!has_pixel) & !beyond;
+      num_cand += keep & has_pixel;
     }
-    area_fixed += area2;
-    if (area_fixed > ((int64_t)1 << 62)) { /* area2 < 2^46 (raster.h): flush long before overflow */
+
+    /* a small box: which centres are really covered, before any lighting */
+    int num_covering = 0;
+    for (int k = 0; k < num_cand; k++) {
+      Candidate* c = &cand[k];
+      const int nx = c->i1 - c->i0 + 1, ny = c->j1 - c->j0 + 1;
+      c->small = (nx <= RASTER_SMALL) & (ny <= RASTER_SMALL);
+      int covers = 1;
+      if (c->small) {
+        raster_edges(&c->tri, c->i0, c->j0, &c->edges);
+        c->mask = raster_cover_small(&c->edges, nx, ny);
+        covers = c->mask != 0u;
+      }
+      covering[num_covering] = k;
+      num_covering += covers;
+    }
+    n_no_pixel += num_cand - num_covering;
+
+    /* 3: lighting, only for triangles that will produce fragments; 6-7: scan conversion */
+    for (int q = 0; q < num_covering; q++) {
+      Candidate* c = &cand[covering[q]];
+      const Triangle* tri = &block[c->index];
+      float normal[3];
+      face_normal(tri, normal);
+      light_triangle(setup, normal, tri->v[0], tri->v[c->v1], tri->v[3 - c->v1], tri->rgb, c->tri.rgb);
+      if (geometry_only) continue;
+      n_rasterised++;
+      if (c->small)
+        raster_small(&c->tri, &c->edges, c->mask, c->i0, c->j0, zbuf, sink, with_sink, &n_fragments,
+                     &n_written, &n_emitted);
+      else
+        raster_scan(&c->tri, c->i0, c->i1, c->j0, c->j1, zbuf, sink, with_sink, &n_fragments,
+                    &n_written, &n_emitted);
+    }
+    if (area_fixed > ((int64_t)1 << 62)) { /* area2 < 2^46 (raster.h), so a block adds < 2^53 */
       s.area_sum += (double)area_fixed / (double)SUBPIXEL_AREA2;
       area_fixed = 0;
     }
-    area_count++;
-    if (area2 < SUBPIXEL_AREA2) {
-      n_subpixel++;
-      if (discard) {
-        n_subpixel_discarded++;
-        continue;
-      }
-    }
-    RasterTriangle rt;
-    rt.x[0] = sx[0]; rt.y[0] = sy[0]; rt.z[0] = sz[0];
-    rt.x[1] = sx[v1]; rt.y[1] = sy[v1]; rt.z[1] = sz[v1];
-    rt.x[2] = sx[v2]; rt.y[2] = sy[v2]; rt.z[2] = sz[v2];
-    rt.area2 = area2;
-    int i0, i1, j0, j1;
-    if (!raster_bbox(rt.x, rt.y, width, height, &i0, &i1, &j0, &j1)) {
-      if (off_screen(rt.x, rt.y, width, height))
-        n_rejected++;
-      else
-        n_no_pixel++;
-      continue;
-    }
-    /* 3: lighting, only now that the triangle will produce fragments */
-    light_triangle(setup, normal, p0, tri->v[v1], tri->v[v2], tri->rgb, rt.rgb);
-    if (geometry_only) continue;
-    n_rasterised++;
-    /* 6-7 */
-    raster_scan(&rt, i0, i1, j0, j1, zbuf, sink, with_sink, &n_fragments, &n_written, &n_emitted);
   }
+  s.triangles_in = count;
   s.culled += n_culled;
   s.rejected += n_rejected;
   s.subpixel += n_subpixel;
