@@ -24,6 +24,11 @@ struct NffReadOptions {
 /* opts NULL = defaults (everything tessellated). 0, or -1 with "file:line: problem" in err. */
 int nff_read(const char* path, Scene* out, const NffReadOptions* opts, char* err, size_t errlen);
 
+/* The same on text in memory (len bytes, no NUL needed); name stands for the file in messages
+ * and gives the scene's name. nff_read reads the file and calls this. */
+int nff_read_text(const char* name, const char* data, size_t len, Scene* out,
+                  const NffReadOptions* opts, char* err, size_t errlen);
+
 /* Write a Scene as NFF: its view, lights, background, then one 'f' line per colour change
  * (colour as given, Kd 1) and a 'p 3' per triangle. Temporary + rename. 0 or -1. */
 int nff_write(const char* path, const Scene* s, char* err, size_t errlen);

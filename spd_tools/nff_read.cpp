@@ -1,9 +1,11 @@
 /* nff_read.cpp: the NFF reader (grammar in SPD.md §4, SPD's NFF.TXT). Token-based, so line
  * breaks inside an entity do not matter; every error names the file and line. */
 #include <errno.h>
+#include <float.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "nff.h"
 #include "spd_emit.h"
@@ -77,8 +79,24 @@ static int read_numbers(NffParser* p, double* out, int count, const char* what) 
     if (!isfinite(out[i]))
       return spd_fail(p->err, p->errlen, "%s:%d: '%s': value '%s' is not finite", p->path,
                       p->token_line, what, t);
+    /* every NFF number is stored as float32: beyond its range it would become infinite */
+    if (fabs(out[i]) > FLT_MAX)
+      return spd_fail(p->err, p->errlen, "%s:%d: '%s': value '%s' is beyond the float range",
+                      p->path, p->token_line, what, t);
   }
   return 0;
+}
+
+/* A value computed from in-range numbers (Kd x colour, a tessellated vertex) can still leave
+ * the float range; such a scene is refused rather than stored with infinities. */
+static int fits_float(double v) { return fabs(v) <= FLT_MAX; }
+
+static int triangles_fit_float(const TessTriangle* t, int count) {
+  for (int k = 0; k < count; k++)
+    for (int v = 0; v < 3; v++)
+      for (int i = 0; i < 3; i++)
+        if (!fits_float(t[k].p[v][i])) return 0;
+  return 1;
 }
 
 static int expect_keyword(NffParser* p, const char* kw) {
@@ -183,7 +201,14 @@ static int parse(NffParser* p, Scene* s, const NffReadOptions* o) {
       }
     } else if (!strcmp(t, "f")) {
       NFF_TRY(read_numbers(p, v, 8, "f"));
-      for (int i = 0; i < 3; i++) rgb[i] = (float)(v[3] * v[i]);
+      for (int i = 0; i < 3; i++) {
+        if (!fits_float(v[3] * v[i])) {
+          rc = spd_fail(p->err, p->errlen, "%s:%d: 'f': Kd x colour is beyond the float range",
+                        p->path, line);
+          goto done;
+        }
+        rgb[i] = (float)(v[3] * v[i]);
+      }
     } else if (!strcmp(t, "s")) {
       NFF_TRY(read_numbers(p, v, 4, "s"));
       if (v[3] == 0.0) {
@@ -192,6 +217,11 @@ static int parse(NffParser* p, Scene* s, const NffReadOptions* o) {
       }
       if (o->triangles_only) continue;
       int n = tess_sphere(v, v[3], sphere_res, tess);
+      if (!triangles_fit_float(tess, n)) {
+        rc = spd_fail(p->err, p->errlen, "%s:%d: 's': the sphere reaches beyond the float range",
+                      p->path, line);
+        goto done;
+      }
       if (push_tess(s, &cap, tess, n, rgb) != 0) NFF_OOM();
     } else if (!strcmp(t, "c")) {
       NFF_TRY(read_numbers(p, v, 8, "c"));
@@ -201,6 +231,11 @@ static int parse(NffParser* p, Scene* s, const NffReadOptions* o) {
       }
       if (o->triangles_only) continue;
       int n = tess_cone(v, v[3], v + 4, v[7], cone_res, tess);
+      if (!triangles_fit_float(tess, n)) {
+        rc = spd_fail(p->err, p->errlen, "%s:%d: 'c': the cone reaches beyond the float range",
+                      p->path, line);
+        goto done;
+      }
       if (push_tess(s, &cap, tess, n, rgb) != 0) NFF_OOM();
     } else if (!strcmp(t, "p") || !strcmp(t, "pp")) {
       int with_normals = t[1] == 'p';
@@ -240,43 +275,28 @@ done:
 #undef NFF_OOM
 }
 
-int nff_read(const char* path, Scene* out, const NffReadOptions* opts, char* err, size_t errlen) {
+int nff_read_text(const char* name, const char* data, size_t len, Scene* out,
+                  const NffReadOptions* opts, char* err, size_t errlen) {
   NffReadOptions o;
   if (opts) o = *opts; else memset(&o, 0, sizeof o);
-  FILE* f = fopen(path, "rb");
-  if (!f) return spd_fail(err, errlen, "%s: cannot open: %s", path, strerror(errno));
-  if (fseek(f, 0, SEEK_END) != 0) {
-    fclose(f);
-    return spd_fail(err, errlen, "%s: cannot seek", path);
-  }
-  long size = ftell(f);
-  rewind(f);
-  char* text = (char*)malloc((size_t)(size > 0 ? size : 0) + 1);
-  if (!text) {
-    fclose(f);
-    return spd_fail(err, errlen, "%s: out of memory for %ld bytes", path, size);
-  }
-  size_t got = fread(text, 1, (size_t)size, f);
-  fclose(f);
-  if ((long)got != size) {
-    free(text);
-    return spd_fail(err, errlen, "%s: read error", path);
-  }
-  text[got] = 0;
-  if (memchr(text, 0, got) != NULL) {
-    size_t off = (size_t)((char*)memchr(text, 0, got) - text);
-    free(text);
-    return spd_fail(err, errlen, "%s: byte %zu: NUL byte in a text file (not NFF?)", path, off);
-  }
+  const char* nul = (const char*)memchr(data, 0, len);
+  if (nul)
+    return spd_fail(err, errlen, "%s: byte %zu: NUL byte in a text file (not NFF?)", name,
+                    (size_t)(nul - data));
+  /* the tokenizer terminates tokens in place: work on a NUL-terminated copy */
+  char* text = (char*)malloc(len + 1);
+  if (!text) return spd_fail(err, errlen, "%s: out of memory for %zu bytes", name, len);
+  memcpy(text, data, len);
+  text[len] = 0;
   Scene s;
   scene_init(&s);
   /* name: the file's base name without extension */
-  const char* base = strrchr(path, '/');
-  base = base ? base + 1 : path;
+  const char* base = strrchr(name, '/');
+  base = base ? base + 1 : name;
   snprintf(s.name, sizeof s.name, "%s", base);
   char* dot = strrchr(s.name, '.');
   if (dot && dot != s.name) *dot = 0;
-  NffParser p = {path, text, text, 1, 1, 0, err, errlen};
+  NffParser p = {name, text, text, 1, 1, 0, err, errlen};
   int rc = parse(&p, &s, &o);
   free(text);
   if (rc != 0) {
@@ -286,4 +306,40 @@ int nff_read(const char* path, Scene* out, const NffReadOptions* opts, char* err
   scene_free(out);
   *out = s;
   return 0;
+}
+
+int nff_read(const char* path, Scene* out, const NffReadOptions* opts, char* err, size_t errlen) {
+  FILE* f = fopen(path, "rb");
+  if (!f) return spd_fail(err, errlen, "%s: cannot open: %s", path, strerror(errno));
+  /* a directory opens and seeks, and its "size" is meaningless */
+  struct stat st;
+  if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
+    fclose(f);
+    return spd_fail(err, errlen, "%s: not a regular file", path);
+  }
+  if (fseek(f, 0, SEEK_END) != 0) {
+    fclose(f);
+    return spd_fail(err, errlen, "%s: cannot seek (not a regular file?)", path);
+  }
+  long size = ftell(f);
+  rewind(f);
+  if (size < 0) {
+    fclose(f);
+    return spd_fail(err, errlen, "%s: cannot tell its size (not a regular file?)", path);
+  }
+  char* data = (char*)malloc((size_t)size + 1);
+  if (!data) {
+    fclose(f);
+    return spd_fail(err, errlen, "%s: out of memory for %ld bytes", path, size);
+  }
+  size_t got = fread(data, 1, (size_t)size, f);
+  int read_failed = ferror(f);
+  fclose(f);
+  if (read_failed || (long)got != size) {
+    free(data);
+    return spd_fail(err, errlen, "%s: byte %zu: read error", path, got);
+  }
+  int rc = nff_read_text(path, data, got, out, opts, err, errlen);
+  free(data);
+  return rc;
 }

@@ -51,12 +51,13 @@ int main(int argc, char** argv) {
       return 0;
     } else if (!strcmp(a, "--list")) {
       for (const char* const* n = spd_scene_names(); *n; n++) {
-        const char* formula;
+        const char* formula = "";
         int lo, hi;
         spd_size_factor_range(*n, &lo, &hi);
+        /* the count first: it sets formula, and printf's arguments have no evaluation order */
+        long long count = (long long)spd_triangle_count(*n, 0, NULL, &formula);
         printf("%-9s default size factor %3d (range %d..%d): %9lld triangles, T = %s\n", *n,
-               spd_default_size_factor(*n), lo, hi, (long long)spd_triangle_count(*n, 0, NULL, &formula),
-               formula);
+               spd_default_size_factor(*n), lo, hi, count, formula ? formula : "?");
       }
       return 0;
     } else if (!strcmp(a, "-s") || !strcmp(a, "--size-factor")) {

@@ -1,4 +1,5 @@
 /* spdstat: what a scene holds: triangle count, bounding box, total area, the view and lights. */
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -14,15 +15,24 @@ int main(int argc, char** argv) {
       printf("usage: spdstat FILE.tri|FILE.nff|SCENE [--size-factor N]\n"
              "prints the triangle count, bounding box, total area, view and lights\n");
       return 0;
-    } else if ((!strcmp(argv[i], "-s") || !strcmp(argv[i], "--size-factor")) && i + 1 < argc) {
+    } else if (!strcmp(argv[i], "-s") || !strcmp(argv[i], "--size-factor")) {
+      if (i + 1 >= argc) {
+        fprintf(stderr, "spdstat: %s needs a value\n", argv[i]);
+        return 2;
+      }
       char* end;
-      size_factor = (int)strtol(argv[++i], &end, 10);
-      if (*end || size_factor == 0) {
+      errno = 0;
+      long v = strtol(argv[++i], &end, 10);
+      if (!argv[i][0] || *end || errno || v == 0 || v < -1000000 || v > 1000000) {
         fprintf(stderr, "spdstat: bad size factor '%s'\n", argv[i]);
         return 2;
       }
+      size_factor = (int)v;
     } else if (argv[i][0] == '-') {
       fprintf(stderr, "spdstat: unknown option '%s'\n", argv[i]);
+      return 2;
+    } else if (what) {
+      fprintf(stderr, "spdstat: more than one scene given ('%s' and '%s')\n", what, argv[i]);
       return 2;
     } else {
       what = argv[i];

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "spd_util.h"
@@ -76,13 +77,18 @@ static int decode_header(const char* path, const unsigned char* b, long long fil
   int64_t count = get_i64(b + 16);
   if (count < 0)
     return spd_fail(err, errlen, "%s: byte 16: negative triangle count %lld", path, (long long)count);
+  /* A count whose file size would not fit in 64 bits can come from no real file; checking it
+   * first keeps the size arithmetic below free of overflow. */
+  if (count > (INT64_MAX - TRI_HEADER_SIZE) / TRI_RECORD_SIZE)
+    return spd_fail(err, errlen, "%s: byte 16: triangle count %lld is too large for any file%s",
+                    path, (long long)count, file_size >= 0 ? " (truncated?)" : "");
   if (file_size >= 0) {
     long long expected = (long long)TRI_HEADER_SIZE + (long long)count * TRI_RECORD_SIZE;
-    if (count > (file_size / TRI_RECORD_SIZE) + 1 || expected != file_size)
+    if (expected != file_size)
       return spd_fail(err, errlen,
                       "%s: byte 16: triangle count %lld needs a file of %lld bytes, but it has %lld%s",
-                      path, (long long)count, (long long)TRI_HEADER_SIZE + (long long)count * 48,
-                      file_size, expected > file_size ? " (truncated?)" : " (trailing bytes)");
+                      path, (long long)count, expected, file_size,
+                      expected > file_size ? " (truncated?)" : " (trailing bytes)");
   }
   if (memchr(b + 24, 0, SCENE_NAME_LEN) == NULL)
     return spd_fail(err, errlen, "%s: byte 24: scene name is not NUL-terminated", path);
@@ -144,6 +150,12 @@ TriReader* tri_open(const char* path, Scene* header_out, char* err, size_t errle
     spd_fail(err, errlen, "%s: cannot open: %s", path, strerror(errno));
     return NULL;
   }
+  struct stat st;
+  if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
+    fclose(f);
+    spd_fail(err, errlen, "%s: not a regular file", path);
+    return NULL;
+  }
   unsigned char b[TRI_HEADER_SIZE];
   long long size = -1;
   if (fseeko(f, 0, SEEK_END) == 0) size = (long long)ftello(f);
@@ -198,9 +210,9 @@ long tri_read_records(TriReader* r, Triangle* dst, long max_count, char* err, si
       }
       for (int i = 0; i < 12; i++)
         if (!isfinite(out[i]))
-          return spd_fail(err, errlen, "%s: byte %lld: record %lld has a %s %s", r->path,
+          return spd_fail(err, errlen, "%s: byte %lld: record %lld has %s %s", r->path,
                           (long long)TRI_HEADER_SIZE + (r->next + k) * 48 + 4 * i,
-                          (long long)(r->next + k), isnan(out[i]) ? "NaN" : "infinite",
+                          (long long)(r->next + k), isnan(out[i]) ? "a NaN" : "an infinite",
                           i < 9 ? "coordinate" : "colour");
     }
     r->next += want;

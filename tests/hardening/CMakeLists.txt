@@ -1,0 +1,117 @@
+# tests/hardening (issue 8): the fuzz harnesses' regressions and seeds replayed without
+# libFuzzer, and every bad-input case of the spd tools (docs/BAD_INPUT.md) not already in
+# tests/spd. Plain programs, no MPI.
+set(HARD_DATA ${CMAKE_CURRENT_SOURCE_DIR}/data)
+set(HARD_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+set(FUZZ_DIR ${PROJECT_SOURCE_DIR}/fuzz)
+file(MAKE_DIRECTORY ${HARD_TMP})
+
+# The harness bodies with a plain main: every kept crash input and every seed.
+foreach(h nff tri)
+  add_executable(fuzz_replay_${h} ${FUZZ_DIR}/fuzz_${h}.cpp ${FUZZ_DIR}/replay_main.cpp)
+  target_link_libraries(fuzz_replay_${h} PRIVATE spd)
+  target_include_directories(fuzz_replay_${h} PRIVATE ${FUZZ_DIR} ${PROJECT_SOURCE_DIR}/spd_tools)
+  set(inputs ${FUZZ_DIR}/corpus/${h})
+  file(GLOB kept ${FUZZ_DIR}/regressions/${h}/*)
+  if(kept)
+    list(APPEND inputs ${FUZZ_DIR}/regressions/${h})
+  endif()
+  if(h STREQUAL "nff")
+    file(GLOB reference ${PROJECT_SOURCE_DIR}/tests/data/*.nff)
+    list(APPEND inputs ${reference} ${HARD_DATA})
+  else()
+    list(APPEND inputs ${HARD_DATA})
+  endif()
+  add_test(NAME hardening.fuzz_replay.${h} COMMAND fuzz_replay_${h} ${inputs})
+  set_tests_properties(hardening.fuzz_replay.${h} PROPERTIES TIMEOUT 120 LABELS hardening
+                       PASS_REGULAR_EXPRESSION "no invariant broken")
+endforeach()
+
+# Bad input on the command line: exact exit status, one-line message naming the problem,
+# nothing on stdout, no output file or temporary left.
+if(NOT TARGET spdgen OR NOT TARGET spdstat)
+  return()
+endif()
+set(HARD_CHECK ${CMAKE_CURRENT_SOURCE_DIR}/expect_fail.cmake)
+function(hard_fail name exit regex)
+  cmake_parse_arguments(C "MULTILINE" "ABSENT" "CMD" ${ARGN})
+  string(REPLACE ";" "|" cmd "${C_CMD}")
+  set(extra "")
+  if(C_MULTILINE)
+    set(extra -DMULTILINE=1)
+  endif()
+  add_test(NAME hardening.bad.${name}
+           COMMAND ${CMAKE_COMMAND} "-DCMD=${cmd}" -DEXIT=${exit} "-DREGEX=${regex}"
+                   -DABSENT=${C_ABSENT} ${extra} -P ${HARD_CHECK})
+  set_tests_properties(hardening.bad.${name} PROPERTIES TIMEOUT 60 LABELS hardening)
+endfunction()
+set(GEN $<TARGET_FILE:spdgen>)
+set(STAT $<TARGET_FILE:spdstat>)
+
+# spdgen: options
+hard_fail(spdgen_no_scene 2 "^usage: spdgen SCENE" MULTILINE CMD ${GEN})
+hard_fail(spdgen_two_scenes 2 "spdgen: more than one scene given \\('tetra' and 'lattice'\\)"
+          CMD ${GEN} tetra lattice)
+hard_fail(spdgen_s_missing 2 "spdgen: -s needs an integer, got '\\(nothing\\)'" CMD ${GEN} tetra -s)
+hard_fail(spdgen_s_not_number 2 "spdgen: --size-factor needs an integer, got '9x'"
+          CMD ${GEN} tetra --size-factor 9x)
+hard_fail(spdgen_s_zero 2 "spdgen: size factor 0 is out of range" CMD ${GEN} tetra -s 0)
+hard_fail(spdgen_s_huge 2 "spdgen: -s needs an integer, got '99999999999'" CMD ${GEN} tetra -s 99999999999)
+hard_fail(spdgen_o_missing 2 "spdgen: -o needs a file name" CMD ${GEN} tetra -o)
+hard_fail(spdgen_f_missing 2 "spdgen: --format must be tri or nff, got '\\(nothing\\)'" CMD ${GEN} tetra -f)
+hard_fail(spdgen_f_unknown 2 "spdgen: --format must be tri or nff, got 'obj'" CMD ${GEN} tetra -f obj)
+hard_fail(spdgen_res_missing 2 "spdgen: --sphere-res needs an integer" CMD ${GEN} lattice --sphere-res)
+hard_fail(spdgen_tri_stdout 2 "spdgen: a .tri file cannot go to stdout" CMD ${GEN} tetra -o -)
+hard_fail(spdgen_count_range 2 "spdgen: teapot: size factor 1 or a resolution out of range \\(size factor 2..400\\)"
+          CMD ${GEN} teapot -s 1 --count)
+# spdgen: inputs that pass the parser but not the generator, and unwritable outputs
+hard_fail(spdgen_nff_size_factor 1 "spdgen: .*tree.*size factor 15 out of range 1..14"
+          ABSENT ${HARD_TMP}/tree.nff CMD ${GEN} tree -s 15 -f nff -o ${HARD_TMP}/tree.nff)
+hard_fail(spdgen_sphere_res 1 "sphere resolution 65" ABSENT ${HARD_TMP}/lat.tri
+          CMD ${GEN} lattice -s 1 --sphere-res 65 -o ${HARD_TMP}/lat.tri)
+hard_fail(spdgen_nff_no_dir 1 "spdgen: .*/no_dir/t.nff.tmp.[0-9]+: cannot create: No such file or directory"
+          ABSENT ${HARD_TMP}/no_dir/t.nff CMD ${GEN} tetra -s 2 -f nff -o ${HARD_TMP}/no_dir/t.nff)
+file(MAKE_DIRECTORY ${HARD_TMP}/a_directory)
+hard_fail(spdgen_onto_directory 1 "spdgen: .*/a_directory: cannot rename the temporary into place: Is a directory"
+          ABSENT ${HARD_TMP}/a_directory/x CMD ${GEN} tetra -s 2 -o ${HARD_TMP}/a_directory)
+
+# spdstat: options
+hard_fail(spdstat_no_scene 2 "^usage: spdstat" CMD ${STAT})
+hard_fail(spdstat_s_missing 2 "spdstat: -s needs a value" CMD ${STAT} tetra -s)
+hard_fail(spdstat_s_not_number 2 "spdstat: bad size factor 'x'" CMD ${STAT} tetra --size-factor x)
+hard_fail(spdstat_unknown_option 2 "spdstat: unknown option '--bbox'" CMD ${STAT} tetra --bbox)
+hard_fail(spdstat_two_scenes 2 "spdstat: more than one scene given \\('tetra' and 'tree'\\)"
+          CMD ${STAT} tetra tree)
+hard_fail(spdstat_unknown_scene 1 "spdstat: cube: not a scene name" CMD ${STAT} cube)
+hard_fail(spdstat_size_factor 1 "spdstat: .*tetra.*size factor 13 out of range 1..12" CMD ${STAT} tetra -s 13)
+# spdstat: bad files (the reader's message, with the file and byte offset or line)
+hard_fail(spdstat_truncated 1 "spdstat: .*truncated.tri: byte 16: triangle count 4 needs a file of 508 bytes, but it has 488 \\(truncated\\?\\)"
+          CMD ${STAT} ${HARD_DATA}/truncated.tri)
+hard_fail(spdstat_short_header 1 "spdstat: .*short_header.tri: byte 40: truncated header"
+          CMD ${STAT} ${HARD_DATA}/short_header.tri)
+hard_fail(spdstat_bad_magic 1 "spdstat: .*bad_magic.tri: byte 0: not a .tri file \\(bad magic\\)"
+          CMD ${STAT} ${HARD_DATA}/bad_magic.tri)
+hard_fail(spdstat_count_mismatch 1 "spdstat: .*count_mismatch.tri: byte 16: triangle count 5 needs a file of 556 bytes, but it has 508"
+          CMD ${STAT} ${HARD_DATA}/count_mismatch.tri)
+hard_fail(spdstat_nan 1 "spdstat: .*nan.tri: byte 428: record 2 has a NaN coordinate"
+          CMD ${STAT} ${HARD_DATA}/nan.tri)
+hard_fail(spdstat_inf 1 "spdstat: .*inf.tri: byte 460: record 3 has an infinite coordinate"
+          CMD ${STAT} ${HARD_DATA}/inf.tri)
+hard_fail(spdstat_nff_syntax 1 "spdstat: .*syntax.nff:11: 'p': expected a number, got 'zero'"
+          CMD ${STAT} ${HARD_DATA}/syntax.nff)
+hard_fail(spdstat_nff_beyond_float 1 "spdstat: .*beyond_float.nff:10: 'p': value '1e39' is beyond the float range"
+          CMD ${STAT} ${HARD_DATA}/beyond_float.nff)
+hard_fail(spdstat_nff_sphere_beyond_float 1 "spdstat: .*sphere_beyond_float.nff:8: 's': the sphere reaches beyond the float range"
+          CMD ${STAT} ${HARD_DATA}/sphere_beyond_float.nff)
+hard_fail(spdstat_missing_file 1 "spdstat: .*/nothing_here.nff: cannot open: No such file or directory"
+          CMD ${STAT} ${HARD_TMP}/nothing_here.nff)
+file(MAKE_DIRECTORY ${HARD_TMP}/dir.nff ${HARD_TMP}/dir.tri)
+hard_fail(spdstat_nff_directory 1 "spdstat: .*/dir.nff: not a regular file" CMD ${STAT} ${HARD_TMP}/dir.nff)
+hard_fail(spdstat_tri_directory 1 "spdstat: .*/dir.tri: not a regular file" CMD ${STAT} ${HARD_TMP}/dir.tri)
+
+# --list pairs each scene with its own formula (it printed the previous scene's before)
+add_test(NAME hardening.spdgen_list_formulas
+         COMMAND ${CMAKE_COMMAND} -DMODE=pass "-DCMD=${GEN}|--list"
+                 "-DREGEX=teapot [^\n]*T = 64 n\\^2 - 8 n[^\n]*\nlattice [^\n]*T = \\(n\\+1\\)\\^3[^\n]*\ntetra [^\n]*T = 4\\^SF\ntree [^\n]*T = \\(2\\^\\(SF\\+1\\) - 1\\)[^\n]*\nmountain [^\n]*T = 2 \\* 4\\^SF"
+                 -P ${PROJECT_SOURCE_DIR}/tests/spd/cli_check.cmake)
+set_tests_properties(hardening.spdgen_list_formulas PROPERTIES TIMEOUT 60 LABELS hardening)
