@@ -14,10 +14,11 @@
  * complexity over the 20 frames spans Table 3's range for that scene as far as our renderer
  * (back faces culled) can reach it: see docs/RENDERER.md for what comes out.
  *
- * Near and far, fitted per frame (NFF's hither is 0 for Lattice, so it cannot be used alone):
- * d_min, d_max = the least and greatest eye-space depth (-z) of the 8 corners of the bounding
- * box; far = 1.01 d_max; near = max(0.99 d_min, far / 4096, hither). Every vertex then lies
- * strictly inside [near, far] unless the eye is inside the box, where the near plane clips.
+ * Near and far, fitted per frame: d_min, d_max = the least and greatest eye-space depth (-z) of
+ * the 8 corners of the bounding box; far = 1.01 d_max; near = max(0.99 d_min, far / 4096). Every
+ * vertex then lies strictly inside [near, far] unless the eye is inside the box, where the near
+ * plane clips. NFF's hither is not used: it is 0 for Lattice, and it belongs to SPD's camera,
+ * while the zoom-in comes closer (Tetra's hither 1 would cut the object open in the last frames).
  * Matrices are computed in double and stored as float; every step scales exactly with the scene,
  * so a scene and view scaled by a power of two render the same bits.
  */
@@ -131,7 +132,7 @@ int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSetti
     return -1;
   }
   const glm::dvec3 side = glm::cross(sight, up);
-  if (!(glm::length(side) > 1e-9 * distance * glm::length(up))) {
+  if (!(glm::length(side) > 1e-6 * distance * glm::length(up))) { /* float precision */
     snprintf(err, errlen, "scene '%s': view 'up' is zero or parallel to the line of sight", scene->name);
     return -1;
   }
@@ -187,8 +188,6 @@ int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSetti
   double far_z = d_max > 0.0 ? 1.01 * d_max : s * fill_distance; /* all behind the eye: any range */
   double near_z = 0.99 * d_min;
   if (near_z < far_z / 4096.0) near_z = far_z / 4096.0;
-  if (near_z < (double)view->hither) near_z = view->hither;
-  if (!(near_z < far_z)) far_z = 2.0 * near_z; /* hither beyond the scene: nothing is drawn */
   const double aspect = (double)settings->width / (double)settings->height;
   const glm::dmat4 projection =
       glm::perspectiveRH_NO(glm::radians((double)view->angle_deg), aspect, near_z, far_z);

@@ -5,15 +5,37 @@
  * written to PNG if asked. Rendering rate = triangles x frames / the sum of the render times
  * (setup, clear and output not counted, as in the paper). On N > 1 nodes this program needs the
  * composition schemes (issue 5); until they extend it, it refuses to run on more than one. */
+#include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "nx.h"
 #include "options.h"
 #include "render.h"
 #include "scene_load.h"
 #include "view_json.h"
+
+/* The directory an output file goes to must exist and be writable: checked before any rendering
+ * (and before NX starts), so that a typo costs no frames. 0, or -1 with a message. */
+static int check_output_dir(const char* option, const char* path, char* err, size_t errlen) {
+  char dir[OPTIONS_PATH_LEN];
+  snprintf(dir, sizeof dir, "%s", path);
+  char* slash = strrchr(dir, '/');
+  if (!slash)
+    strcpy(dir, ".");
+  else if (slash == dir)
+    dir[1] = '\0';
+  else
+    *slash = '\0';
+  if (access(dir, W_OK | X_OK) != 0) {
+    snprintf(err, errlen, "%s %s: cannot create a temporary file beside it: directory '%s': %s", option, path, dir,
+             strerror(errno));
+    return -1;
+  }
+  return 0;
+}
 
 static void print_frame(const FrameSetup* setup, const RenderStats* s, double render_s) {
   printf("frame %2d  tris %lld  culled %lld  rejected %lld  accepted %lld  clipped %lld  subpixel %lld"
@@ -33,12 +55,6 @@ int main(int argc, char** argv) {
   if (r == 1) return 0;
   if (r < 0) {
     fprintf(stderr, "delta_render: %s\n", err);
-    return 2;
-  }
-  if (numnodes() > 1) {
-    if (mynode() == 0)
-      fprintf(stderr, "delta_render: running on %ld nodes, but this build renders on one node only"
-                      " (the composition schemes are not linked in)\n", numnodes());
     return 2;
   }
   Scene scene;
@@ -65,6 +81,12 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
+  if ((opts.png_pattern[0] && check_output_dir("--png", png_name, err, sizeof err) != 0) ||
+      (opts.view_json[0] && check_output_dir("--view-json", opts.view_json, err, sizeof err) != 0)) {
+    fprintf(stderr, "delta_render: %s\n", err);
+    scene_free(&scene);
+    return 1;
+  }
   /* check every frame's view before drawing anything */
   FrameSetup setup;
   for (int f = first; f <= last; f++)
@@ -74,6 +96,15 @@ int main(int argc, char** argv) {
       return 1;
     }
 
+  /* NX (and so MPI) starts only now, once the input has been checked: bad input is reported
+   * without an MPI job around it */
+  if (numnodes() > 1) {
+    if (mynode() == 0)
+      fprintf(stderr, "delta_render: running on %ld nodes, but this program renders on one node only;"
+                      " delta_sortlast renders on N\n", numnodes());
+    scene_free(&scene);
+    return 2;
+  }
   ZBuffer zbuf;
   if (zbuf_alloc(&zbuf, settings->width, settings->height, err, sizeof err) != 0) {
     fprintf(stderr, "delta_render: %s\n", err);
