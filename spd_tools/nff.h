@@ -25,7 +25,7 @@ struct NffReadOptions {
 int nff_read(const char* path, Scene* out, const NffReadOptions* opts, char* err, size_t errlen);
 
 /* The same on text in memory (len bytes, no NUL needed); name stands for the file in messages
- * and gives the scene's name. nff_read reads the file and calls this. */
+ * and gives the scene's name. nff_read shares its parser (without this copy). */
 int nff_read_text(const char* name, const char* data, size_t len, Scene* out,
                   const NffReadOptions* opts, char* err, size_t errlen);
 

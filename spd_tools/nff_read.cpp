@@ -275,19 +275,15 @@ done:
 #undef NFF_OOM
 }
 
-int nff_read_text(const char* name, const char* data, size_t len, Scene* out,
-                  const NffReadOptions* opts, char* err, size_t errlen) {
+/* Parse text[0..len) in place (text[len] == 0; the tokenizer writes NULs into it). */
+static int parse_in_place(const char* name, char* text, size_t len, Scene* out,
+                          const NffReadOptions* opts, char* err, size_t errlen) {
   NffReadOptions o;
   if (opts) o = *opts; else memset(&o, 0, sizeof o);
-  const char* nul = (const char*)memchr(data, 0, len);
+  const char* nul = (const char*)memchr(text, 0, len);
   if (nul)
     return spd_fail(err, errlen, "%s: byte %zu: NUL byte in a text file (not NFF?)", name,
-                    (size_t)(nul - data));
-  /* the tokenizer terminates tokens in place: work on a NUL-terminated copy */
-  char* text = (char*)malloc(len + 1);
-  if (!text) return spd_fail(err, errlen, "%s: out of memory for %zu bytes", name, len);
-  memcpy(text, data, len);
-  text[len] = 0;
+                    (size_t)(nul - text));
   Scene s;
   scene_init(&s);
   /* name: the file's base name without extension */
@@ -297,15 +293,24 @@ int nff_read_text(const char* name, const char* data, size_t len, Scene* out,
   char* dot = strrchr(s.name, '.');
   if (dot && dot != s.name) *dot = 0;
   NffParser p = {name, text, text, 1, 1, 0, err, errlen};
-  int rc = parse(&p, &s, &o);
-  free(text);
-  if (rc != 0) {
+  if (parse(&p, &s, &o) != 0) {
     scene_free(&s);
     return -1;
   }
   scene_free(out);
   *out = s;
   return 0;
+}
+
+int nff_read_text(const char* name, const char* data, size_t len, Scene* out,
+                  const NffReadOptions* opts, char* err, size_t errlen) {
+  char* text = (char*)malloc(len + 1);
+  if (!text) return spd_fail(err, errlen, "%s: out of memory for %zu bytes", name, len);
+  memcpy(text, data, len);
+  text[len] = 0;
+  int rc = parse_in_place(name, text, len, out, opts, err, errlen);
+  free(text);
+  return rc;
 }
 
 int nff_read(const char* path, Scene* out, const NffReadOptions* opts, char* err, size_t errlen) {
@@ -339,7 +344,8 @@ int nff_read(const char* path, Scene* out, const NffReadOptions* opts, char* err
     free(data);
     return spd_fail(err, errlen, "%s: byte %zu: read error", path, got);
   }
-  int rc = nff_read_text(path, data, got, out, opts, err, errlen);
+  data[got] = 0;
+  int rc = parse_in_place(path, data, got, out, opts, err, errlen);
   free(data);
   return rc;
 }

@@ -118,6 +118,22 @@ int main(int argc, char** argv) {
     fprintf(stderr, "spdgen: unknown scene '%s' (see --list)\n", scene);
     return 2;
   }
+  /* argument errors exit 2 before anything is generated; the generator checks again */
+  {
+    int lo, hi, sf = size_factor ? size_factor : spd_default_size_factor(scene);
+    spd_size_factor_range(scene, &lo, &hi);
+    if (sf < lo || sf > hi) {
+      fprintf(stderr, "spdgen: %s: size factor %d out of range %d..%d\n", scene, sf, lo, hi);
+      return 2;
+    }
+    const int res[2] = {opts.sphere_resolution, opts.cone_resolution};
+    const char* res_opt[2] = {"--sphere-res", "--cone-res"};
+    for (int k = 0; k < 2; k++)
+      if (res[k] != 0 && (res[k] < 1 || res[k] > 64)) {
+        fprintf(stderr, "spdgen: %s %d out of range 1..64\n", res_opt[k], res[k] == -1 ? 0 : res[k]);
+        return 2;
+      }
+  }
   if (count_only) {
     const char* formula;
     long long n = (long long)spd_triangle_count(scene, size_factor, &opts, &formula);

@@ -6,6 +6,7 @@
 #include <string.h>
 
 #include "scene_load.h"
+#include "spd_generators.h"
 
 int main(int argc, char** argv) {
   const char* what = NULL;
@@ -41,6 +42,14 @@ int main(int argc, char** argv) {
   if (!what) {
     fprintf(stderr, "usage: spdstat FILE.tri|FILE.nff|SCENE [--size-factor N]\n");
     return 2;
+  }
+  if (spd_is_scene(what)) {
+    int lo, hi, sf = size_factor ? size_factor : spd_default_size_factor(what);
+    spd_size_factor_range(what, &lo, &hi);
+    if (sf < lo || sf > hi) {
+      fprintf(stderr, "spdstat: %s: size factor %d out of range %d..%d\n", what, sf, lo, hi);
+      return 2;
+    }
   }
   Scene s;
   scene_init(&s);

@@ -62,13 +62,17 @@ hard_fail(spdgen_f_missing 2 "spdgen: --format must be tri or nff, got '\\(nothi
 hard_fail(spdgen_f_unknown 2 "spdgen: --format must be tri or nff, got 'obj'" CMD ${GEN} tetra -f obj)
 hard_fail(spdgen_res_missing 2 "spdgen: --sphere-res needs an integer" CMD ${GEN} lattice --sphere-res)
 hard_fail(spdgen_tri_stdout 2 "spdgen: a .tri file cannot go to stdout" CMD ${GEN} tetra -o -)
-hard_fail(spdgen_count_range 2 "spdgen: teapot: size factor 1 or a resolution out of range \\(size factor 2..400\\)"
+hard_fail(spdgen_count_range 2 "spdgen: teapot: size factor 1 out of range 2..400"
           CMD ${GEN} teapot -s 1 --count)
-# spdgen: inputs that pass the parser but not the generator, and unwritable outputs
-hard_fail(spdgen_nff_size_factor 1 "spdgen: .*tree.*size factor 15 out of range 1..14"
+# spdgen: values out of range (refused before anything is generated), unwritable outputs
+hard_fail(spdgen_nff_size_factor 2 "spdgen: tree: size factor 15 out of range 1..14"
           ABSENT ${HARD_TMP}/tree.nff CMD ${GEN} tree -s 15 -f nff -o ${HARD_TMP}/tree.nff)
-hard_fail(spdgen_sphere_res 1 "sphere resolution 65" ABSENT ${HARD_TMP}/lat.tri
+hard_fail(spdgen_size_factor_negative 2 "spdgen: teapot: size factor -3 out of range 2..400"
+          ABSENT ${HARD_TMP}/teapot.tri CMD ${GEN} teapot -s -3 -o ${HARD_TMP}/teapot.tri)
+hard_fail(spdgen_sphere_res 2 "spdgen: --sphere-res 65 out of range 1..64" ABSENT ${HARD_TMP}/lat.tri
           CMD ${GEN} lattice -s 1 --sphere-res 65 -o ${HARD_TMP}/lat.tri)
+hard_fail(spdgen_cone_res_zero 2 "spdgen: --cone-res 0 out of range 1..64" ABSENT ${HARD_TMP}/lat.tri
+          CMD ${GEN} lattice -s 1 --cone-res 0 -o ${HARD_TMP}/lat.tri)
 hard_fail(spdgen_nff_no_dir 1 "spdgen: .*/no_dir/t.nff.tmp.[0-9]+: cannot create: No such file or directory"
           ABSENT ${HARD_TMP}/no_dir/t.nff CMD ${GEN} tetra -s 2 -f nff -o ${HARD_TMP}/no_dir/t.nff)
 file(MAKE_DIRECTORY ${HARD_TMP}/a_directory)
@@ -83,7 +87,7 @@ hard_fail(spdstat_unknown_option 2 "spdstat: unknown option '--bbox'" CMD ${STAT
 hard_fail(spdstat_two_scenes 2 "spdstat: more than one scene given \\('tetra' and 'tree'\\)"
           CMD ${STAT} tetra tree)
 hard_fail(spdstat_unknown_scene 1 "spdstat: cube: not a scene name" CMD ${STAT} cube)
-hard_fail(spdstat_size_factor 1 "spdstat: .*tetra.*size factor 13 out of range 1..12" CMD ${STAT} tetra -s 13)
+hard_fail(spdstat_size_factor 2 "spdstat: tetra: size factor 13 out of range 1..12" CMD ${STAT} tetra -s 13)
 # spdstat: bad files (the reader's message, with the file and byte offset or line)
 hard_fail(spdstat_truncated 1 "spdstat: .*truncated.tri: byte 16: triangle count 4 needs a file of 508 bytes, but it has 488 \\(truncated\\?\\)"
           CMD ${STAT} ${HARD_DATA}/truncated.tri)
@@ -103,6 +107,16 @@ hard_fail(spdstat_nff_beyond_float 1 "spdstat: .*beyond_float.nff:10: 'p': value
           CMD ${STAT} ${HARD_DATA}/beyond_float.nff)
 hard_fail(spdstat_nff_sphere_beyond_float 1 "spdstat: .*sphere_beyond_float.nff:8: 's': the sphere reaches beyond the float range"
           CMD ${STAT} ${HARD_DATA}/sphere_beyond_float.nff)
+hard_fail(spdstat_header_size 1 "spdstat: .*header_size.tri: byte 12: header size 300, expected 316"
+          CMD ${STAT} ${HARD_DATA}/header_size.tri)
+hard_fail(spdstat_nff_negative_hither 1 "spdstat: .*negative_hither.nff:6: negative hither -1"
+          CMD ${STAT} ${HARD_DATA}/negative_hither.nff)
+hard_fail(spdstat_nff_bad_resolution 1 "spdstat: .*bad_resolution.nff:7: resolution 64.5 64 must be integers 1..65536"
+          CMD ${STAT} ${HARD_DATA}/bad_resolution.nff)
+hard_fail(spdstat_nff_sphere_radius0 1 "spdstat: .*sphere_radius0.nff:8: sphere of radius 0"
+          CMD ${STAT} ${HARD_DATA}/sphere_radius0.nff)
+hard_fail(spdstat_nff_kd_beyond_float 1 "spdstat: .*kd_beyond_float.nff:8: 'f': Kd x colour is beyond the float range"
+          CMD ${STAT} ${HARD_DATA}/kd_beyond_float.nff)
 hard_fail(spdstat_missing_file 1 "spdstat: .*/nothing_here.nff: cannot open: No such file or directory"
           CMD ${STAT} ${HARD_TMP}/nothing_here.nff)
 file(MAKE_DIRECTORY ${HARD_TMP}/dir.nff ${HARD_TMP}/dir.tri)
