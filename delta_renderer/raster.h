@@ -117,22 +117,21 @@ typedef int32_t raster_v4i __attribute__((vector_size(16)));
 static inline unsigned raster_cover_small(const EdgeSetup* es, int nx, int ny) {
   const raster_v4i column = {0, 1, 2, 3};
   const raster_v4i lane_bit = {1, 2, 4, 8};
-  const raster_v4i in_box = column < nx; /* -1 where di < nx */
   raster_v4i e0 = (int32_t)(es->value[0] + es->bias[0]) + column * (int32_t)es->step_x[0];
   raster_v4i e1 = (int32_t)(es->value[1] + es->bias[1]) + column * (int32_t)es->step_x[1];
   raster_v4i e2 = (int32_t)(es->value[2] + es->bias[2]) + column * (int32_t)es->step_x[2];
   const int32_t sy0 = (int32_t)es->step_y[0], sy1 = (int32_t)es->step_y[1], sy2 = (int32_t)es->step_y[2];
   unsigned mask = 0;
   for (int dj = 0; dj < RASTER_SMALL; dj++) {
-    const raster_v4i inside = ((e0 | e1 | e2) >= 0) & in_box; /* -1 where covered */
-    const raster_v4i bits = inside & lane_bit;
-    const unsigned row = (unsigned)(bits[0] | bits[1] | bits[2] | bits[3]);
-    mask |= (dj < ny ? row : 0u) << (4 * dj);
+    const raster_v4i bits = ((e0 | e1 | e2) >= 0) & lane_bit; /* lane bit where covered */
+    mask |= (unsigned)(bits[0] | bits[1] | bits[2] | bits[3]) << (4 * dj);
     e0 += sy0;
     e1 += sy1;
     e2 += sy2;
   }
-  return mask;
+  /* only the box's nx x ny centres (the others may lie off the screen) */
+  const unsigned box = ((1u << nx) - 1u) * (0x1111u & ((1u << (4 * ny)) - 1u));
+  return mask & box;
 }
 
 /* One covered fragment at column i, window row j, edge values e: depth test and write. */

@@ -14,6 +14,9 @@ target_link_libraries(delta_render_core PUBLIC spd PNG::PNG m)
 # No errno from math functions, so lrintf and sqrtf become single instructions. This changes no
 # result (unlike -ffast-math, which the bit-exact goldens forbid).
 target_compile_options(delta_render_core PRIVATE -fno-math-errno)
+# The rendering loop at -O3 (unrolled vertex loops); IEEE semantics are kept, so the pictures are
+# the same bits as at -O2.
+set_source_files_properties(${CMAKE_CURRENT_LIST_DIR}/render_loop.cpp PROPERTIES COMPILE_OPTIONS -O3)
 
 add_executable(delta_render${DELTA_SUFFIX} ${CMAKE_CURRENT_LIST_DIR}/main.cpp)
 target_link_libraries(delta_render${DELTA_SUFFIX} PRIVATE delta_render_core nx spd)
