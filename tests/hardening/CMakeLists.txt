@@ -129,3 +129,23 @@ add_test(NAME hardening.spdgen_list_formulas
                  "-DREGEX=teapot [^\n]*T = 64 n\\^2 - 8 n[^\n]*\nlattice [^\n]*T = \\(n\\+1\\)\\^3[^\n]*\ntetra [^\n]*T = 4\\^SF\ntree [^\n]*T = \\(2\\^\\(SF\\+1\\) - 1\\)[^\n]*\nmountain [^\n]*T = 2 \\* 4\\^SF"
                  -P ${PROJECT_SOURCE_DIR}/tests/spd/cli_check.cmake)
 set_tests_properties(hardening.spdgen_list_formulas PROPERTIES TIMEOUT 60 LABELS hardening)
+
+# Valgrind memcheck of the tools on small scenes, good and bad input (the sanitizer pass covers
+# the rest; memcheck also sees uninitialised reads, which ASan does not).
+find_program(HARD_VALGRIND valgrind)
+if(HARD_VALGRIND)
+  function(hard_memcheck name exit)
+    string(REPLACE ";" "|" cmd "${ARGN}")
+    add_test(NAME hardening.memcheck.${name}
+             COMMAND ${CMAKE_COMMAND} -DVALGRIND=${HARD_VALGRIND} "-DCMD=${cmd}" -DEXIT=${exit}
+                     -P ${CMAKE_CURRENT_SOURCE_DIR}/memcheck.cmake)
+    set_tests_properties(hardening.memcheck.${name} PROPERTIES TIMEOUT 120 LABELS hardening)
+  endfunction()
+  hard_memcheck(spdgen_tri 0 ${GEN} tetra -s 3 -o ${HARD_TMP}/mc_tetra.tri)
+  hard_memcheck(spdgen_nff 0 ${GEN} lattice -s 2 -f nff -o ${HARD_TMP}/mc_lattice.nff)
+  hard_memcheck(spdstat_scene 0 ${STAT} teapot -s 3)
+  hard_memcheck(spdstat_nff 0 ${STAT} ${PROJECT_SOURCE_DIR}/tests/data/tetra.nff)
+  hard_memcheck(spdstat_bad_tri 1 ${STAT} ${HARD_DATA}/nan.tri)
+  hard_memcheck(spdstat_bad_nff 1 ${STAT} ${HARD_DATA}/syntax.nff)
+  hard_memcheck(spdgen_unwritable 1 ${GEN} tetra -s 2 -o ${HARD_TMP}/no_dir/mc.tri)
+endif()
