@@ -1,5 +1,10 @@
 # nx_shim: Intel NX on MPI (the library `nx`, linkable from C and C++) and the logical mesh.
-add_library(nx STATIC nx_core.cpp nx_collective.cpp logical_mesh.cpp nx_sim.cpp)
+if(DELTA_SMPI)
+  set(NX_ENGINE nx_engine_smpi.cpp)
+else()
+  set(NX_ENGINE nx_engine_mpi.cpp)
+endif()
+add_library(nx STATIC nx_core.cpp ${NX_ENGINE} nx_collective.cpp logical_mesh.cpp nx_sim.cpp)
 target_include_directories(nx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 if(DELTA_SMPI)
   # smpicc/smpicxx wrap compile and link; the shim needs to know it runs simulated.
@@ -7,6 +12,10 @@ if(DELTA_SMPI)
 else()
   target_link_libraries(nx PUBLIC MPI::MPI_CXX MPI::MPI_C)
 endif()
+
+# the ping-pong benchmark (bench/): shim against raw MPI, or the simulated Delta against alpha + beta L
+add_executable(nx_pingpong${DELTA_SUFFIX} ${PROJECT_SOURCE_DIR}/bench/nx_pingpong.cpp)
+target_link_libraries(nx_pingpong${DELTA_SUFFIX} nx)
 
 if(DELTA_SMPI AND NOT DELTA_BUILD_TESTS)
   # the SMPI twins of the NX test programs, run by the default build's smpirun tests

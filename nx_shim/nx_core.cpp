@@ -1,15 +1,9 @@
-/* nx_core.cpp: NX point-to-point messaging, message ids and handlers on MPI.
+/* nx_core.cpp: NX start and end, identity and time, argument checks, and the NX entry points.
  *
- * The shim does its own matching: every wait probes MPI for any incoming message on the shim's
- * communicator, hands it to the earliest posted receive that wants it, or keeps it in an
- * unexpected queue. That gives NX's semantics that MPI tags alone cannot: typesel -1 that
- * skips force types, no deadlock when every node sends before any receives (a waiting node
- * always drains what arrives, so every rendezvous completes), handlers that run while a node
- * waits, and EQMSGLONG detected from the probed length before any byte lands.
- *
- * Under Open MPI waits poll (Improbe); under SMPI they block in MPI_Probe, and sends are detached
- * (smpi/send-is-detached-thresh, see docs/SIMULATED_DELTA.md), so simulated time is charged
- * only by the network model.
+ * The messaging itself (matching, message ids, handlers) is an engine with one implementation
+ * per build: nx_engine_mpi.cpp for a real MPI (the shim matches messages itself) and
+ * nx_engine_smpi.cpp for SMPI (each NX receive is an MPI receive, so waits block and the
+ * simulated clock moves only by the network model). Both implement nx_engine.h.
  */
 #include <errno.h>
 #include <limits.h>
@@ -18,71 +12,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "nx_internal.h"
+#include "nx_engine.h"
 
 int nx_started = 0;
 MPI_Comm nx_comm = MPI_COMM_NULL;
 long nx_me = 0, nx_nodes = 1;
 long msginfo[8];
-
-static int g_finishing = 0;
-static long g_tag_limit = 0; /* types below travel as the MPI tag; tag g_tag_limit marks a header */
-
-/* ---- posted receives and the unexpected queue ---- */
-
-struct PostedRecv {
-  long typesel, nodesel, ptypesel;
-  char* buf;
-  long count;
-  nx_handler_t handler;
-  int soft;    /* underscore form: EQMSGLONG is returned, not fatal */
-  int done;    /* matched (or failed) */
-  int error;   /* errno value when failed */
-  long type, length, node; /* what matched */
-  long mid;    /* id slot, -1 for a blocking crecv */
-  PostedRecv *prev, *next;
-};
-
-struct QueuedMessage {
-  long type, node, length;
-  char* data;
-  QueuedMessage* next;
-};
-
-static PostedRecv* g_posted_head = 0;
-static PostedRecv* g_posted_tail = 0;
-static long g_posted_handlers = 0;
-static QueuedMessage* g_queue_head = 0;
-static QueuedMessage* g_queue_tail = 0;
-
-/* ---- message ids ---- */
-
-enum { SLOT_FREE = 0, SLOT_SEND, SLOT_RECV };
-
-struct MsgSlot {
-  int kind;
-  int ignored;
-  int nreq;
-  MPI_Request inline_reqs[2];
-  MPI_Request* reqs; /* inline_reqs, or malloc'd for a send to -1 */
-  PostedRecv recv;
-  long* info;
-};
-
-static MsgSlot g_slots[NX_MAX_MSGIDS];
-static long g_free_ids[NX_MAX_MSGIDS];
-static long g_free_count = 0;
-
-/* ---- handlers ---- */
-
-struct DeferredHandler {
-  nx_handler_t handler;
-  long type, length, node;
-};
-static DeferredHandler g_deferred[NX_MAX_MSGIDS];
-static long g_deferred_count = 0;
-static int g_masked = 0;
-static int g_in_handler = 0;
 
 void nx_fatal(const char* fmt, ...) {
   char text[512];
@@ -111,12 +46,7 @@ static void nx_on_exit(int status, void*) {
     fflush(stderr);
     MPI_Abort(MPI_COMM_WORLD, status);
   }
-  /* Keep serving incoming messages until every node is done, so that no sender is left
-   * waiting on a node that has already returned from main. */
-  g_finishing = 1;
-  MPI_Request req;
-  MPI_Ibarrier(nx_comm, &req);
-  nx_wait_request(&req);
+  nx_engine_finish();
   MPI_Finalize();
 }
 #endif
@@ -134,320 +64,26 @@ void nx_start(int* argc, char*** argv) {
   MPI_Comm_size(nx_comm, &size);
   nx_me = rank;
   nx_nodes = size;
-  int* tag_ub = 0;
-  int flag = 0;
-  MPI_Comm_get_attr(MPI_COMM_WORLD, MPI_TAG_UB, &tag_ub, &flag);
-  g_tag_limit = flag ? *tag_ub : 32767;
-  /* NX_TAG_LIMIT lowers the bound, so the header path for large types can be tested. */
-  const char* limit_text = getenv("NX_TAG_LIMIT");
-  if (limit_text && atol(limit_text) >= 1 && atol(limit_text) < g_tag_limit)
-    g_tag_limit = atol(limit_text);
-  for (long i = 0; i < NX_MAX_MSGIDS; i++)
-    g_free_ids[i] = NX_MAX_MSGIDS - 1 - i;
-  g_free_count = NX_MAX_MSGIDS;
+  nx_engine_start();
   nx_started = 1;
 #ifndef NX_SMPI
+  /* on_exit, not atexit: a non-zero exit status must take the job down */
   on_exit(nx_on_exit, 0);
 #endif
 }
 
 extern "C" void nx_init(int* argc, char*** argv) { nx_start(argc, argv); }
 
-/* ---- matching ---- */
-
-static int type_matches(long typesel, long type) {
-  if (typesel == -1)
-    return type < NX_FORCE_TYPE_BASE;
-  return typesel == type;
-}
-
-static int post_matches(const PostedRecv* p, long type, long node) {
-  return type_matches(p->typesel, type) && (p->nodesel == -1 || p->nodesel == node) &&
-         (p->ptypesel == -1 || p->ptypesel == 0);
-}
-
-static void set_msginfo(long type, long length, long node) {
+void nx_set_msginfo(long type, long length, long node) {
   msginfo[0] = type;
   msginfo[1] = length;
   msginfo[2] = node;
   msginfo[3] = 0;
 }
 
-static void posted_append(PostedRecv* p) {
-  p->next = 0;
-  p->prev = g_posted_tail;
-  if (g_posted_tail)
-    g_posted_tail->next = p;
-  else
-    g_posted_head = p;
-  g_posted_tail = p;
-  if (p->handler)
-    g_posted_handlers++;
-}
-
-static void posted_remove(PostedRecv* p) {
-  if (p->prev)
-    p->prev->next = p->next;
-  else
-    g_posted_head = p->next;
-  if (p->next)
-    p->next->prev = p->prev;
-  else
-    g_posted_tail = p->prev;
-  p->prev = p->next = 0;
-  if (p->handler)
-    g_posted_handlers--;
-}
-
-static void release_slot(long mid) {
-  MsgSlot* s = &g_slots[mid];
-  if (s->reqs != s->inline_reqs)
-    free(s->reqs);
-  s->kind = SLOT_FREE;
-  s->reqs = 0;
-  g_free_ids[g_free_count++] = mid;
-}
-
-static void fail_too_long(PostedRecv* p, long type, long node, long length) {
-  if (!p->soft)
-    nx_fatal("EQMSGLONG: message of type %ld from node %ld is %ld bytes, longer than the "
-             "receive buffer of %ld bytes",
-             type, node, length, p->count);
-  p->error = EQMSGLONG;
-  p->done = 1;
-}
-
-/* A receive just matched message (type, length, node) whose bytes are in place. */
-static void post_completed(PostedRecv* p, long type, long length, long node) {
-  p->type = type;
-  p->length = length;
-  p->node = node;
-  p->done = 1;
-  if (p->mid >= 0) {
-    MsgSlot* s = &g_slots[p->mid];
-    if (s->info) {
-      s->info[0] = type;
-      s->info[1] = length;
-      s->info[2] = node;
-      s->info[3] = 0;
-    }
-  }
-  if (p->handler) {
-    if (g_deferred_count >= NX_MAX_MSGIDS)
-      nx_fatal("too many handler calls pending");
-    DeferredHandler* d = &g_deferred[g_deferred_count++];
-    d->handler = p->handler;
-    d->type = type;
-    d->length = length;
-    d->node = node;
-    release_slot(p->mid);
-  } else if (p->mid >= 0 && g_slots[p->mid].ignored) {
-    release_slot(p->mid);
-  }
-}
-
-static void queue_append(long type, long node, long length, char* data) {
-  QueuedMessage* q = (QueuedMessage*)malloc(sizeof(QueuedMessage));
-  if (!q)
-    nx_fatal("out of memory queueing a message of %ld bytes", length);
-  q->type = type;
-  q->node = node;
-  q->length = length;
-  q->data = data;
-  q->next = 0;
-  if (g_queue_tail)
-    g_queue_tail->next = q;
-  else
-    g_queue_head = q;
-  g_queue_tail = q;
-}
-
-/* A message MPI has shown us but we have not received yet. Open MPI has matched probes
- * (Improbe/Mrecv); SMPI does not, so there the probed (source, tag) is received by name, which
- * takes the same message since one thread receives and MPI keeps order per source and tag. */
-struct ProbedMessage {
-  MPI_Status st;
-#ifndef NX_SMPI
-  MPI_Message msg;
-#endif
-};
-
-static int probe_any(int blocking, ProbedMessage* m) {
-  int flag = 1;
-#ifdef NX_SMPI
-  if (blocking)
-    MPI_Probe(MPI_ANY_SOURCE, MPI_ANY_TAG, nx_comm, &m->st);
-  else
-    MPI_Iprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, nx_comm, &flag, &m->st);
-#else
-  if (blocking)
-    MPI_Mprobe(MPI_ANY_SOURCE, MPI_ANY_TAG, nx_comm, &m->msg, &m->st);
-  else
-    MPI_Improbe(MPI_ANY_SOURCE, MPI_ANY_TAG, nx_comm, &flag, &m->msg, &m->st);
-#endif
-  return flag;
-}
-
-static void probe_from(int source, int tag, ProbedMessage* m) {
-#ifdef NX_SMPI
-  MPI_Probe(source, tag, nx_comm, &m->st);
-#else
-  MPI_Mprobe(source, tag, nx_comm, &m->msg, &m->st);
-#endif
-}
-
-static void recv_probed(void* buf, int count, MPI_Datatype type, ProbedMessage* m) {
-#ifdef NX_SMPI
-  MPI_Recv(buf, count, type, m->st.MPI_SOURCE, m->st.MPI_TAG, nx_comm, MPI_STATUS_IGNORE);
-#else
-  MPI_Mrecv(buf, count, type, &m->msg, MPI_STATUS_IGNORE);
-#endif
-}
-
-/* Receives one probed MPI message and gives it to its receive, or queues it. */
-static void handle_message(ProbedMessage* m) {
-  long node = m->st.MPI_SOURCE;
-  long type = m->st.MPI_TAG;
-  int length_int = 0;
-  MPI_Get_count(&m->st, MPI_BYTE, &length_int);
-  long length = length_int;
-  if (type == g_tag_limit) { /* header of a type above the tag bound; the body follows */
-    long header[2];
-    recv_probed(header, 2, MPI_LONG, m);
-    type = header[0];
-    length = header[1];
-    probe_from((int)node, (int)g_tag_limit, m);
-  }
-  PostedRecv* p = g_posted_head;
-  while (p && !post_matches(p, type, node))
-    p = p->next;
-  if (p && length > p->count) {
-    posted_remove(p);
-    fail_too_long(p, type, node, length); /* soft: the message stays queued below */
-    p = 0;
-  }
-  if (p) {
-    posted_remove(p);
-    recv_probed(p->buf, (int)length, MPI_BYTE, m);
-    post_completed(p, type, length, node);
-    return;
-  }
-  char* data = 0;
-  if (length > 0) {
-    data = (char*)malloc((size_t)length);
-    if (!data)
-      nx_fatal("out of memory queueing a message of %ld bytes", length);
-  }
-  recv_probed(data, (int)length, MPI_BYTE, m);
-  queue_append(type, node, length, data);
-}
-
-/* Takes one message from MPI if one is there; returns 1 if it did. */
-static int poll_once(void) {
-  ProbedMessage m;
-  if (!probe_any(0, &m))
-    return 0;
-  handle_message(&m);
-  return 1;
-}
-
-static void drain_available(void) {
-  while (poll_once()) {
-  }
-}
-
-static void run_deferred_handlers(void) {
-  if (g_masked || g_in_handler || g_finishing)
-    return;
-  while (g_deferred_count > 0) {
-    DeferredHandler d = g_deferred[0];
-    g_deferred_count--;
-    memmove(g_deferred, g_deferred + 1, sizeof(DeferredHandler) * g_deferred_count);
-    set_msginfo(d.type, d.length, d.node);
-    g_in_handler = 1;
-    d.handler(d.type, d.length, d.node, 0);
-    g_in_handler = 0;
-  }
-}
-
-/* Blocks until one more message has been taken from MPI (or, polling, tried once). */
-static void wait_step(void) {
-#ifdef NX_SMPI
-  ProbedMessage m;
-  probe_any(1, &m);
-  handle_message(&m);
-#else
-  poll_once();
-#endif
-}
-
-void nx_wait_request(MPI_Request* req) {
-#ifdef NX_SMPI
-  if (g_posted_handlers == 0 && g_deferred_count == 0) {
-    /* nothing can need serving: with detached sends no sender waits on us */
-    MPI_Wait(req, MPI_STATUS_IGNORE);
-    return;
-  }
-#endif
-  for (;;) {
-    run_deferred_handlers();
-    int flag = 0;
-    MPI_Test(req, &flag, MPI_STATUS_IGNORE);
-    if (flag)
-      return;
-    poll_once();
-  }
-}
-
-static void wait_requests(MPI_Request* reqs, int n) {
-  for (;;) {
-    int flag = 0;
-    MPI_Testall(n, reqs, &flag, MPI_STATUSES_IGNORE);
-    if (flag)
-      return;
-    run_deferred_handlers();
-    poll_once();
-  }
-}
-
-/* Takes the first queued message matching p, if any, completing p. */
-static int take_from_queue(PostedRecv* p) {
-  QueuedMessage* prev = 0;
-  for (QueuedMessage* q = g_queue_head; q; prev = q, q = q->next) {
-    if (!post_matches(p, q->type, q->node))
-      continue;
-    if (q->length > p->count) {
-      fail_too_long(p, q->type, q->node, q->length);
-      return 1;
-    }
-    if (q->length > 0)
-      memcpy(p->buf, q->data, (size_t)q->length);
-    if (prev)
-      prev->next = q->next;
-    else
-      g_queue_head = q->next;
-    if (g_queue_tail == q)
-      g_queue_tail = prev;
-    long type = q->type, length = q->length, node = q->node;
-    free(q->data);
-    free(q);
-    post_completed(p, type, length, node);
-    return 1;
-  }
-  return 0;
-}
-
-static QueuedMessage* find_queued(long typesel, long nodesel, long ptypesel) {
-  for (QueuedMessage* q = g_queue_head; q; q = q->next)
-    if (type_matches(typesel, q->type) && (nodesel == -1 || nodesel == q->node) &&
-        (ptypesel == -1 || ptypesel == 0))
-      return q;
-  return 0;
-}
-
 /* ---- argument checks: 0 when fine, else the errno value (and a message in why) ---- */
 
-static int check_send(long type, long count, long node, char* why, size_t why_len) {
+int nx_check_send(long type, long count, long node, char* why, size_t why_len) {
   if (type < 0 || type > NX_MAX_TYPE) {
     snprintf(why, why_len, "message type %ld out of range 0..%ld", type, NX_MAX_TYPE);
     return EQBADTYPE;
@@ -463,7 +99,7 @@ static int check_send(long type, long count, long node, char* why, size_t why_le
   return 0;
 }
 
-static int check_recv(long typesel, long count, long nodesel, char* why, size_t why_len) {
+int nx_check_recv(long typesel, long count, long nodesel, char* why, size_t why_len) {
   if (typesel < -1 || typesel > NX_MAX_TYPE) {
     snprintf(why, why_len, "typesel %ld out of range -1..%ld", typesel, NX_MAX_TYPE);
     return EQBADTYPE;
@@ -477,333 +113,6 @@ static int check_recv(long typesel, long count, long nodesel, char* why, size_t 
     return EQBADNODE;
   }
   return 0;
-}
-
-static long take_slot(int soft) {
-  if (g_free_count == 0) {
-    if (soft)
-      return -1;
-    nx_fatal("out of message ids: %d are outstanding (release them with msgwait, msgdone, "
-             "msgcancel or msgignore)",
-             NX_MAX_MSGIDS);
-  }
-  long mid = g_free_ids[--g_free_count];
-  MsgSlot* s = &g_slots[mid];
-  memset(s, 0, sizeof *s);
-  s->reqs = s->inline_reqs;
-  return mid;
-}
-
-/* ---- sending ---- */
-
-/* Starts the MPI sends of one NX message to one node; returns how many requests it used. */
-static int start_one_send(long type, const void* buf, long count, long node, MPI_Request* reqs) {
-#ifdef NX_SMPI
-  /* detached in SMPI at any length: returns once the data is copied */
-  if (type >= g_tag_limit) {
-    long header[2] = {type, count};
-    MPI_Send(header, 2, MPI_LONG, (int)node, (int)g_tag_limit, nx_comm);
-    MPI_Send(buf, (int)count, MPI_BYTE, (int)node, (int)g_tag_limit, nx_comm);
-  } else {
-    MPI_Send(buf, (int)count, MPI_BYTE, (int)node, (int)type, nx_comm);
-  }
-  (void)reqs;
-  return 0;
-#else
-  if (type >= g_tag_limit) {
-    /* the 16-byte header goes eagerly; the body may wait for its receiver like any other */
-    long header[2] = {type, count};
-    MPI_Send(header, 2, MPI_LONG, (int)node, (int)g_tag_limit, nx_comm);
-    MPI_Isend(buf, (int)count, MPI_BYTE, (int)node, (int)g_tag_limit, nx_comm, &reqs[0]);
-    return 1;
-  }
-  MPI_Isend(buf, (int)count, MPI_BYTE, (int)node, (int)type, nx_comm, &reqs[0]);
-  return 1;
-#endif
-}
-
-/* Starts an NX send (node -1: every other node) into slot s's requests. */
-static void start_send(MsgSlot* s, long type, const void* buf, long count, long node) {
-  if (node == -1) {
-    long targets = nx_nodes - 1;
-    if (targets > 2) {
-      s->reqs = (MPI_Request*)malloc(sizeof(MPI_Request) * (size_t)targets);
-      if (!s->reqs)
-        nx_fatal("out of memory starting a send to all nodes");
-    }
-    s->nreq = 0;
-    for (long n = 0; n < nx_nodes; n++)
-      if (n != nx_me)
-        s->nreq += start_one_send(type, buf, count, n, s->reqs + s->nreq);
-  } else {
-    s->nreq = start_one_send(type, buf, count, node, s->reqs);
-  }
-}
-
-static int do_csend(long type, const void* buf, long count, long node, int soft) {
-  NX_ENSURE_STARTED();
-  char why[160];
-  int err = check_send(type, count, node, why, sizeof why);
-  if (err) {
-    if (soft) {
-      errno = err;
-      return -1;
-    }
-    nx_fatal("csend: %s", why);
-  }
-  MsgSlot s;
-  s.reqs = s.inline_reqs;
-  start_send(&s, type, buf, count, node);
-  if (s.nreq > 0)
-    wait_requests(s.reqs, s.nreq);
-  if (s.reqs != s.inline_reqs)
-    free(s.reqs);
-  return 0;
-}
-
-static long do_isend(long type, const void* buf, long count, long node, int soft) {
-  NX_ENSURE_STARTED();
-  char why[160];
-  int err = check_send(type, count, node, why, sizeof why);
-  if (err) {
-    if (soft) {
-      errno = err;
-      return -1;
-    }
-    nx_fatal("isend: %s", why);
-  }
-  long mid = take_slot(soft);
-  if (mid < 0) {
-    errno = EQNOMID;
-    return -1;
-  }
-  MsgSlot* s = &g_slots[mid];
-  s->kind = SLOT_SEND;
-  start_send(s, type, buf, count, node);
-  return mid;
-}
-
-/* ---- receiving ---- */
-
-static void init_post(PostedRecv* p, long typesel, void* buf, long count, long nodesel,
-                      long ptypesel, nx_handler_t handler, int soft, long mid) {
-  memset(p, 0, sizeof *p);
-  p->typesel = typesel;
-  p->nodesel = nodesel;
-  p->ptypesel = ptypesel;
-  p->buf = (char*)buf;
-  p->count = count;
-  p->handler = handler;
-  p->soft = soft;
-  p->mid = mid;
-}
-
-static int do_crecv(long typesel, void* buf, long count, long nodesel, long ptypesel,
-                    long info[], int soft, const char* name) {
-  NX_ENSURE_STARTED();
-  char why[160];
-  int err = check_recv(typesel, count, nodesel, why, sizeof why);
-  if (err) {
-    if (soft) {
-      errno = err;
-      return -1;
-    }
-    nx_fatal("%s: %s", name, why);
-  }
-  PostedRecv p;
-  init_post(&p, typesel, buf, count, nodesel, ptypesel, 0, soft, -1);
-  if (!take_from_queue(&p)) {
-    posted_append(&p);
-    while (!p.done) {
-      run_deferred_handlers();
-      if (p.done)
-        break;
-      wait_step();
-    }
-  }
-  run_deferred_handlers();
-  if (p.error) {
-    errno = p.error;
-    return -1;
-  }
-  set_msginfo(p.type, p.length, p.node);
-  if (info) {
-    info[0] = p.type;
-    info[1] = p.length;
-    info[2] = p.node;
-    info[3] = 0;
-  }
-  return p.length;
-}
-
-static long do_irecv(long typesel, void* buf, long count, long nodesel, long ptypesel,
-                     long info[], nx_handler_t handler, int soft, const char* name) {
-  NX_ENSURE_STARTED();
-  char why[160];
-  int err = check_recv(typesel, count, nodesel, why, sizeof why);
-  if (err) {
-    if (soft) {
-      errno = err;
-      return -1;
-    }
-    nx_fatal("%s: %s", name, why);
-  }
-  long mid = take_slot(soft);
-  if (mid < 0) {
-    errno = EQNOMID;
-    return -1;
-  }
-  MsgSlot* s = &g_slots[mid];
-  s->kind = SLOT_RECV;
-  s->info = info;
-  init_post(&s->recv, typesel, buf, count, nodesel, ptypesel, handler, soft, mid);
-  if (!take_from_queue(&s->recv))
-    posted_append(&s->recv);
-  return mid;
-}
-
-static MsgSlot* lookup_slot(long mid, const char* name, int soft, int handler_ok = 0) {
-  NX_ENSURE_STARTED();
-  if (mid < 0 || mid >= NX_MAX_MSGIDS || g_slots[mid].kind == SLOT_FREE ||
-      g_slots[mid].ignored ||
-      (!handler_ok && g_slots[mid].kind == SLOT_RECV && g_slots[mid].recv.handler)) {
-    if (soft) {
-      errno = EQBADMID;
-      return 0;
-    }
-    nx_fatal("%s: %ld is not a message id in use", name, mid);
-  }
-  return &g_slots[mid];
-}
-
-/* Completes a finished id: 0 fine, else errno value. Releases the id. */
-static int finish_slot(long mid) {
-  MsgSlot* s = &g_slots[mid];
-  int err = 0;
-  if (s->kind == SLOT_RECV) {
-    if (s->recv.error)
-      err = s->recv.error;
-    else
-      set_msginfo(s->recv.type, s->recv.length, s->recv.node);
-  }
-  release_slot(mid);
-  return err;
-}
-
-static long do_msgdone(long mid, int soft) {
-  MsgSlot* s = lookup_slot(mid, "msgdone", soft);
-  if (!s)
-    return -1;
-  int done = 0;
-  if (s->kind == SLOT_SEND) {
-    int flag = 1;
-    if (s->nreq > 0)
-      MPI_Testall(s->nreq, s->reqs, &flag, MPI_STATUSES_IGNORE);
-    if (!flag) {
-      drain_available();
-      MPI_Testall(s->nreq, s->reqs, &flag, MPI_STATUSES_IGNORE);
-    }
-    done = flag;
-  } else {
-    if (!s->recv.done)
-      drain_available();
-    done = s->recv.done;
-  }
-  run_deferred_handlers();
-  if (!done)
-    return 0;
-  int err = finish_slot(mid);
-  if (err) {
-    errno = err;
-    return -1;
-  }
-  return 1;
-}
-
-static long do_msgwait(long mid, int soft) {
-  MsgSlot* s = lookup_slot(mid, "msgwait", soft);
-  if (!s)
-    return -1;
-  if (s->kind == SLOT_SEND) {
-    if (s->nreq > 0)
-      wait_requests(s->reqs, s->nreq);
-  } else {
-    while (!s->recv.done) {
-      run_deferred_handlers();
-      if (s->recv.done)
-        break;
-      wait_step();
-    }
-  }
-  run_deferred_handlers();
-  long length = s->kind == SLOT_RECV ? s->recv.length : 0;
-  int err = finish_slot(mid);
-  if (err) {
-    errno = err;
-    return -1;
-  }
-  return length;
-}
-
-static long do_msgcancel(long mid, int soft) {
-  MsgSlot* s = lookup_slot(mid, "msgcancel", soft, 1); /* withdraws an hrecv too */
-  if (!s)
-    return -1;
-  if (s->kind == SLOT_SEND) {
-    if (s->nreq > 0)
-      wait_requests(s->reqs, s->nreq);
-  } else if (!s->recv.done) {
-    posted_remove(&s->recv);
-  }
-  release_slot(mid);
-  return 0;
-}
-
-static long do_msgignore(long mid, int soft) {
-  MsgSlot* s = lookup_slot(mid, "msgignore", soft);
-  if (!s)
-    return -1;
-  if (s->kind == SLOT_SEND) {
-    for (int i = 0; i < s->nreq; i++)
-      MPI_Request_free(&s->reqs[i]);
-    release_slot(mid);
-  } else if (s->recv.done) {
-    release_slot(mid);
-  } else {
-    s->ignored = 1; /* released when it matches */
-  }
-  return 0;
-}
-
-static long do_probe(long typesel, long nodesel, long ptypesel, long info[], int blocking,
-                     int soft, const char* name) {
-  NX_ENSURE_STARTED();
-  char why[160];
-  int err = check_recv(typesel, 0, nodesel, why, sizeof why);
-  if (err) {
-    if (soft) {
-      errno = err;
-      return -1;
-    }
-    nx_fatal("%s: %s", name, why);
-  }
-  QueuedMessage* q;
-  drain_available();
-  run_deferred_handlers();
-  while (!(q = find_queued(typesel, nodesel, ptypesel))) {
-    if (!blocking)
-      return 0;
-    wait_step();
-    run_deferred_handlers();
-  }
-  set_msginfo(q->type, q->length, q->node);
-  if (info) {
-    info[0] = q->type;
-    info[1] = q->length;
-    info[2] = q->node;
-    info[3] = 0;
-  }
-  return 1;
 }
 
 /* ---- the NX calls ---- */
@@ -832,69 +141,69 @@ long mclock(void) {
 }
 
 void csend(long type, const void* buf, long count, long node, long) {
-  do_csend(type, buf, count, node, 0);
+  nx_do_csend(type, buf, count, node, 0);
 }
 long _csend(long type, const void* buf, long count, long node, long) {
-  return do_csend(type, buf, count, node, 1);
+  return nx_do_csend(type, buf, count, node, 1);
 }
 long isend(long type, const void* buf, long count, long node, long) {
-  return do_isend(type, buf, count, node, 0);
+  return nx_do_isend(type, buf, count, node, 0);
 }
 long _isend(long type, const void* buf, long count, long node, long) {
-  return do_isend(type, buf, count, node, 1);
+  return nx_do_isend(type, buf, count, node, 1);
 }
 void crecv(long typesel, void* buf, long count) {
-  do_crecv(typesel, buf, count, -1, -1, 0, 0, "crecv");
+  nx_do_crecv(typesel, buf, count, -1, -1, 0, 0, "crecv");
 }
 long _crecv(long typesel, void* buf, long count) {
-  return do_crecv(typesel, buf, count, -1, -1, 0, 1, "_crecv");
+  return nx_do_crecv(typesel, buf, count, -1, -1, 0, 1, "_crecv");
 }
 void crecvx(long typesel, void* buf, long count, long nodesel, long ptypesel, long info[]) {
-  do_crecv(typesel, buf, count, nodesel, ptypesel, info, 0, "crecvx");
+  nx_do_crecv(typesel, buf, count, nodesel, ptypesel, info, 0, "crecvx");
 }
 long _crecvx(long typesel, void* buf, long count, long nodesel, long ptypesel, long info[]) {
-  return do_crecv(typesel, buf, count, nodesel, ptypesel, info, 1, "_crecvx");
+  return nx_do_crecv(typesel, buf, count, nodesel, ptypesel, info, 1, "_crecvx");
 }
 long irecv(long typesel, void* buf, long count) {
-  return do_irecv(typesel, buf, count, -1, -1, 0, 0, 0, "irecv");
+  return nx_do_irecv(typesel, buf, count, -1, -1, 0, 0, 0, "irecv");
 }
 long _irecv(long typesel, void* buf, long count) {
-  return do_irecv(typesel, buf, count, -1, -1, 0, 0, 1, "_irecv");
+  return nx_do_irecv(typesel, buf, count, -1, -1, 0, 0, 1, "_irecv");
 }
 long irecvx(long typesel, void* buf, long count, long nodesel, long ptypesel, long info[]) {
-  return do_irecv(typesel, buf, count, nodesel, ptypesel, info, 0, 0, "irecvx");
+  return nx_do_irecv(typesel, buf, count, nodesel, ptypesel, info, 0, 0, "irecvx");
 }
 long _irecvx(long typesel, void* buf, long count, long nodesel, long ptypesel, long info[]) {
-  return do_irecv(typesel, buf, count, nodesel, ptypesel, info, 0, 1, "_irecvx");
+  return nx_do_irecv(typesel, buf, count, nodesel, ptypesel, info, 0, 1, "_irecvx");
 }
 long hrecv(long typesel, void* buf, long count, nx_handler_t handler) {
   if (!handler)
     nx_fatal("hrecv: handler is null");
-  return do_irecv(typesel, buf, count, -1, -1, 0, handler, 0, "hrecv");
+  return nx_do_irecv(typesel, buf, count, -1, -1, 0, handler, 0, "hrecv");
 }
 long hrecvx(long typesel, void* buf, long count, long nodesel, long ptypesel,
             nx_handler_t handler) {
   if (!handler)
     nx_fatal("hrecvx: handler is null");
-  return do_irecv(typesel, buf, count, nodesel, ptypesel, 0, handler, 0, "hrecvx");
+  return nx_do_irecv(typesel, buf, count, nodesel, ptypesel, 0, handler, 0, "hrecvx");
 }
-long msgdone(long mid) { return do_msgdone(mid, 0); }
-long _msgdone(long mid) { return do_msgdone(mid, 1); }
-void msgwait(long mid) { do_msgwait(mid, 0); }
-long _msgwait(long mid) { return do_msgwait(mid, 1); }
-void msgcancel(long mid) { do_msgcancel(mid, 0); }
-long _msgcancel(long mid) { return do_msgcancel(mid, 1); }
-void msgignore(long mid) { do_msgignore(mid, 0); }
-long _msgignore(long mid) { return do_msgignore(mid, 1); }
-void cprobe(long typesel) { do_probe(typesel, -1, -1, 0, 1, 0, "cprobe"); }
-long _cprobe(long typesel) { return do_probe(typesel, -1, -1, 0, 1, 1, "_cprobe") < 0 ? -1 : 0; }
-long iprobe(long typesel) { return do_probe(typesel, -1, -1, 0, 0, 0, "iprobe"); }
-long _iprobe(long typesel) { return do_probe(typesel, -1, -1, 0, 0, 1, "_iprobe"); }
+long msgdone(long mid) { return nx_do_msgdone(mid, 0); }
+long _msgdone(long mid) { return nx_do_msgdone(mid, 1); }
+void msgwait(long mid) { nx_do_msgwait(mid, 0); }
+long _msgwait(long mid) { return nx_do_msgwait(mid, 1); }
+void msgcancel(long mid) { nx_do_msgcancel(mid, 0); }
+long _msgcancel(long mid) { return nx_do_msgcancel(mid, 1); }
+void msgignore(long mid) { nx_do_msgignore(mid, 0); }
+long _msgignore(long mid) { return nx_do_msgignore(mid, 1); }
+void cprobe(long typesel) { nx_do_probe(typesel, -1, -1, 0, 1, 0, "cprobe"); }
+long _cprobe(long typesel) { return nx_do_probe(typesel, -1, -1, 0, 1, 1, "_cprobe") < 0 ? -1 : 0; }
+long iprobe(long typesel) { return nx_do_probe(typesel, -1, -1, 0, 0, 0, "iprobe"); }
+long _iprobe(long typesel) { return nx_do_probe(typesel, -1, -1, 0, 0, 1, "_iprobe"); }
 void cprobex(long typesel, long nodesel, long ptypesel, long info[]) {
-  do_probe(typesel, nodesel, ptypesel, info, 1, 0, "cprobex");
+  nx_do_probe(typesel, nodesel, ptypesel, info, 1, 0, "cprobex");
 }
 long iprobex(long typesel, long nodesel, long ptypesel, long info[]) {
-  return do_probe(typesel, nodesel, ptypesel, info, 0, 0, "iprobex");
+  return nx_do_probe(typesel, nodesel, ptypesel, info, 0, 0, "iprobex");
 }
 long infocount(void) { return msginfo[1]; }
 long infonode(void) { return msginfo[2]; }
@@ -903,17 +212,12 @@ long infoptype(void) { return msginfo[3]; }
 
 long masktrap(long state) {
   NX_ENSURE_STARTED();
-  long previous = g_masked;
-  g_masked = state ? 1 : 0;
-  if (!g_masked)
-    run_deferred_handlers();
-  return previous;
+  return nx_do_masktrap(state);
 }
 
 void flick(void) {
   NX_ENSURE_STARTED();
-  drain_available();
-  run_deferred_handlers();
+  nx_do_flick();
 }
 
 } /* extern "C" */

@@ -336,7 +336,9 @@ static void check_handlers(void) {
   flick();
   extern long nx_conf_hits;
   CHECK(nx_conf_hits == 0, "masked handler ran");
-  masktrap(0); /* ...and the handler runs here */
+  masktrap(0); /* ...and the handler runs from here on, once its message is in */
+  for (long spins = 0; nx_conf_hits == 0 && spins < 1000000; spins++)
+    flick();
   CHECK(nx_conf_hits == 1 && masked_buf == 5, "unmasked handler hits %ld value %ld",
         nx_conf_hits, masked_buf);
 }
@@ -364,24 +366,30 @@ static void check_underscore_forms(void) {
   CHECK(_msgdone(-3) == -1 && errno == EQBADMID, "_msgdone bad id");
   errno = 0;
   CHECK(_isend(1, big, sizeof big, -2, 0) == -1 && errno == EQBADNODE, "_isend bad node");
-  /* too long for the buffer: -1 and EQMSGLONG; the message stays for a larger receive */
+  /* too long for the buffer: -1 and EQMSGLONG. Under MPI the message stays for a larger
+   * receive; under SMPI the failing receive consumes it (docs/NX.md), so it is sent again. */
+  int simulated = nx_is_simulated();
+  long info[8];
+  long again[4] = {0};
   csend(900, big, sizeof big, me, 0);
   errno = 0;
   CHECK(_crecv(900, &small, sizeof small) == -1 && errno == EQMSGLONG, "_crecv EQMSGLONG");
-  long info[8];
+  if (simulated)
+    csend(900, big, sizeof big, me, 0);
   errno = 0;
   CHECK(_crecvx(900, &small, sizeof small, me, -1, info) == -1 && errno == EQMSGLONG,
         "_crecvx EQMSGLONG");
-  long again[4] = {0};
-  CHECK(_crecv(900, again, sizeof again) == (long)sizeof again && again[3] == 4,
-        "message lost after EQMSGLONG");
+  if (!simulated)
+    CHECK(_crecv(900, again, sizeof again) == (long)sizeof again && again[3] == 4,
+          "message lost after EQMSGLONG");
   /* the same for a posted _irecv that a long message matches later */
   long r = _irecv(901, &small, sizeof small);
   CHECK(r >= 0, "_irecv returned %ld", r);
   csend(901, big, sizeof big, me, 0);
   errno = 0;
   CHECK(_msgwait(r) == -1 && errno == EQMSGLONG, "_irecv/_msgwait EQMSGLONG");
-  CHECK(_crecv(901, again, sizeof again) == (long)sizeof again, "message lost after _irecv");
+  if (!simulated)
+    CHECK(_crecv(901, again, sizeof again) == (long)sizeof again, "message lost after _irecv");
   /* running out of ids: _irecv returns -1 with EQNOMID; all ids come back afterwards */
   static long ids[NX_MAX_MSGIDS + 1];
   long taken = 0;
