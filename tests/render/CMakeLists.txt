@@ -81,6 +81,21 @@ add_test(NAME render.golden.tetra-20-512
 set_tests_properties(render.golden.tetra-20-512 PROPERTIES TIMEOUT 120 LABELS "render;golden")
 file(MAKE_DIRECTORY ${RENDER_TMP})
 
+# The same bits from the SMPI build (smpicxx) under smpirun, on a one-host platform.
+if(DELTA_HAVE_SMPI AND DELTA_SMPIRUN)
+  foreach(name tetra-10 teapot-20)
+    string(REPLACE "-" ";" parts ${name})
+    list(GET parts 0 scene)
+    list(GET parts 1 frame)
+    add_test(NAME render.smpi.golden.${name}
+             COMMAND ${CMAKE_COMMAND} "-DRUNNER=${DELTA_SMPIRUN}|-np|1|-platform|${RENDER_DATA}/one_host.xml"
+                     -DRENDER=${DELTA_SMPI_BIN_DIR}/delta_renderer/delta_render_smpi -DIMGDIFF=${ID}
+                     -DSCENE=${scene} -DRES=256 -DFRAME=${frame} -DGOLDEN=${G}/${name}.png
+                     -DOUT=${RENDER_TMP}/smpi-golden-${name}.png -P ${CMAKE_CURRENT_SOURCE_DIR}/golden_check.cmake)
+    set_tests_properties(render.smpi.golden.${name} PROPERTIES TIMEOUT 120 LABELS "render;golden;smpi")
+  endforeach()
+endif()
+
 # The benchmark runs (one repeat, small resolution); it prints figures and never fails on speed.
 if(TARGET render_bench)
   add_test(NAME render.bench_runs COMMAND render_bench --scene tetra --scene teapot --repeat 1 --res 256)

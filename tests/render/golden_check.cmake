@@ -1,8 +1,10 @@
 # A golden picture (cmake -P): render one frame and compare it bit for bit with the golden PNG.
 #   -DRENDER=delta_render -DIMGDIFF=imgdiff -DSCENE=s -DRES=n -DFRAME=k -DGOLDEN=file.png -DOUT=file.png
+#   [-DRUNNER=smpirun|-np|1|...]  a launcher before RENDER (words separated by '|')
 cmake_minimum_required(VERSION 3.16)
 file(REMOVE ${OUT})
-execute_process(COMMAND ${RENDER} --scene ${SCENE} --res ${RES} --frames 20 --frame ${FRAME} --png ${OUT} --quiet
+string(REPLACE "|" ";" RUNNER "${RUNNER}")
+execute_process(COMMAND ${RUNNER} ${RENDER} --scene ${SCENE} --res ${RES} --frames 20 --frame ${FRAME} --png ${OUT} --quiet
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "delta_render failed (${rc}): ${err}")
