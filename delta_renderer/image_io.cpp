@@ -6,6 +6,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "render.h"
@@ -59,6 +60,11 @@ int image_write_png(const char* path, const uint8_t* pixels, int width, int heig
   }
   snprintf(tmp, len + 16, "%s.tmp.XXXXXX", path);
   int fd = mkstemp(tmp);
+  if (fd >= 0) { /* mkstemp makes it 0600; the output gets the usual 0666 less the umask */
+    mode_t mask = umask(0);
+    umask(mask);
+    fchmod(fd, 0666 & ~mask);
+  }
   if (fd < 0) {
     snprintf(err, errlen, "%s: cannot create a temporary file beside it: %s", path, strerror(errno));
     free(tmp);

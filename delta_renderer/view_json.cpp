@@ -4,6 +4,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "view_json.h"
@@ -111,6 +112,11 @@ int view_json_write(ViewJson* vj, const char* path, char* err, size_t errlen) {
   }
   snprintf(tmp, len + 16, "%s.tmp.XXXXXX", path);
   int fd = mkstemp(tmp);
+  if (fd >= 0) { /* mkstemp makes it 0600; the output gets the usual 0666 less the umask */
+    mode_t mask = umask(0);
+    umask(mask);
+    fchmod(fd, 0666 & ~mask);
+  }
   if (fd < 0) {
     snprintf(err, errlen, "%s: cannot create a temporary file beside it: %s", path, strerror(errno));
     free(tmp);

@@ -48,6 +48,7 @@ render_cli(png_one_frame files DIR ${RENDER_TMP}/one FILES "t-07.png"
            CMD ${DR} --scene teapot --size-factor 4 --frame 7 --res 64 --png-channels 4 --png ${RENDER_TMP}/one/t-%02d.png)
 render_cli(view_json json DIR ${RENDER_TMP}/json FILE ${RENDER_TMP}/json/view.json FRAMES 20
            CMD ${DR} --scene mountain --size-factor 3 --res 64 --view-json ${RENDER_TMP}/json/view.json)
+render_cli(lights_all pass REGEX "summary: 2 frames" CMD ${DR} --scene tree --size-factor 3 --res 64 --frames 2 --lights all)
 render_cli(stats pass REGEX "frame 20 .*depth-complexity [0-9.]+.*summary: 20 frames"
            CMD ${DR} --scene lattice --size-factor 3 --res 128)
 
