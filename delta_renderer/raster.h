@@ -111,20 +111,29 @@ static inline void raster_edges(const RasterTriangle* t, int i0, int j0, EdgeSet
 #define RASTER_SMALL 4
 
 typedef int32_t raster_v4i __attribute__((vector_size(16)));
+typedef float raster_v4f __attribute__((vector_size(16)));
 
 /* Which centres of the box are covered: bit dj * 4 + di for pixel (i0 + di, j0 + dj), only within
  * the box (nx, ny = its width and height, 1 to 4). */
 static inline unsigned raster_cover_small(const EdgeSetup* es, int nx, int ny) {
   const raster_v4i column = {0, 1, 2, 3};
+#if !defined(__SSE2__)
   const raster_v4i lane_bit = {1, 2, 4, 8};
+#endif
   raster_v4i e0 = (int32_t)(es->value[0] + es->bias[0]) + column * (int32_t)es->step_x[0];
   raster_v4i e1 = (int32_t)(es->value[1] + es->bias[1]) + column * (int32_t)es->step_x[1];
   raster_v4i e2 = (int32_t)(es->value[2] + es->bias[2]) + column * (int32_t)es->step_x[2];
   const int32_t sy0 = (int32_t)es->step_y[0], sy1 = (int32_t)es->step_y[1], sy2 = (int32_t)es->step_y[2];
   unsigned mask = 0;
   for (int dj = 0; dj < RASTER_SMALL; dj++) {
-    const raster_v4i bits = ((e0 | e1 | e2) >= 0) & lane_bit; /* lane bit where covered */
-    mask |= (unsigned)(bits[0] | bits[1] | bits[2] | bits[3]) << (4 * dj);
+    /* a centre is covered when no edge function is negative: the sign bits of e0 | e1 | e2 */
+#if defined(__SSE2__)
+    const unsigned outside = (unsigned)__builtin_ia32_movmskps((raster_v4f)(e0 | e1 | e2));
+#else
+    const raster_v4i signs = ((e0 | e1 | e2) < 0) & lane_bit;
+    const unsigned outside = (unsigned)(signs[0] | signs[1] | signs[2] | signs[3]);
+#endif
+    mask |= (~outside & 15u) << (4 * dj);
     e0 += sy0;
     e1 += sy1;
     e2 += sy2;
