@@ -1,5 +1,5 @@
 # One folder of tests per component; each is owned with its component.
-foreach(part nx spd render compose bench hardening)
+foreach(part nx spd render compose bench hardening legacy)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()
