@@ -282,9 +282,10 @@ static inline __attribute__((always_inline)) void render_loop(const FrameSetup* 
       /* the snap: perspective divide, viewport, round to fixed point; window depth */
       int32_t sx[3], sy[3];
       float sz[3];
+      const v4f w = {clip[0][3], clip[1][3], clip[2][3], 1.0f};
+      const v4f inv_w = one / w; /* the three divisions in one */
       for (int k = 0; k < 3; k++) {
-        const v4f w = {clip[k][3], clip[k][3], clip[k][3], clip[k][3]};
-        const v4f window = clip[k] * (one / w) * window_scale + window_offset;
+        const v4f window = clip[k] * inv_w[k] * window_scale + window_offset;
         const v4f rounded = (window + round_magic) - round_magic;
         sx[k] = (int32_t)rounded[0];
         sy[k] = (int32_t)rounded[1];
