@@ -99,9 +99,12 @@ int main(int argc, char** argv) {
   /* NX (and so MPI) starts only now, once the input has been checked: bad input is reported
    * without an MPI job around it */
   if (numnodes() > 1) {
-    if (mynode() == 0)
+    if (mynode() == 0) {
       fprintf(stderr, "delta_render: running on %ld nodes, but this program renders on one node only;"
                       " delta_sortlast renders on N\n", numnodes());
+      fflush(stderr);
+    }
+    gsync(); /* the message is out before any node ends the job */
     scene_free(&scene);
     return 2;
   }

@@ -102,3 +102,10 @@ if(TARGET render_bench)
   add_test(NAME render.bench_runs COMMAND render_bench --scene tetra --scene teapot --repeat 1 --res 256)
   set_tests_properties(render.bench_runs PROPERTIES TIMEOUT 120 LABELS render)
 endif()
+
+# On more than one node delta_render says so and ends, without hanging (delta_sortlast renders on N).
+if(DELTA_MPIEXEC)
+  delta_add_mpi_test(NAME render.mpi.one_node_only NP 2 TIMEOUT 60
+                     COMMAND $<TARGET_FILE:delta_render> --scene tetra --size-factor 3 --frames 1)
+  set_tests_properties(render.mpi.one_node_only PROPERTIES PASS_REGULAR_EXPRESSION "renders on one node only")
+endif()
