@@ -402,9 +402,10 @@ static int ray_hit(const Camera* cam, const Triangle* t, int i, int j, double* m
   return m >= 0 && tt >= cam->near_z && tt <= cam->far_z;
 }
 
-static void test_clipping(void) {
+/* At 128 x 128 and at the largest resolution, 2048 x 2048, where the fixed-point coordinates
+ * inside the guard band are largest. */
+static void clipping_at(const int R) {
   char err[256];
-  const int R = 128;
   /* a Z-buffer inside a larger array, canaries around it, to catch any write off the screen */
   const size_t guard = 4096;
   std::vector<pixel_t> mem((size_t)R * R + 2 * guard, (pixel_t)0x0123456789abcdefULL);
@@ -455,6 +456,7 @@ static void test_clipping(void) {
       {"enormous, slanted", tri3(-1e6, e + 3, -1e6, 1e6, e + 4, -1e6, 0, e + 3.5, 1e6)},
       {"crossing the left and top edges", tri3(-2.5, e + 3, 0, 0.5, e + 3, 0.2, -2.5, e + 3, 2.5)},
       {"crossing all screen edges, inside the guard band", tri3(-3, e + 3, -3, 3, e + 3, -3, 0, e + 3, 4)},
+      {"at the guard band's limit (largest fixed-point values)", tri3(-6.9, e + 3, -6.9, 6.9, e + 3, -6.9, 0, e + 3, 6.9)},
       {"beyond the far plane", tri3(-1, e + 1000, 0, 1, e + 1000, 0, 0, e + 1000, 1)},
   };
   for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
@@ -479,10 +481,15 @@ static void test_clipping(void) {
                 got, want, margin);
         }
       }
-    printf("clipping: %s: %ld pixels, ray casting %ld (%ld on an edge), %lld clipped, %lld rejected\n",
+    printf("clipping at %d: %s: %ld pixels, ray casting %ld (%ld on an edge), %lld clipped, %lld rejected\n", R,
            cases[c].what, covered, expected, unsure, (long long)st.clipped, (long long)st.rejected);
   }
   s.num_triangles = 0;
+}
+
+static void test_clipping(void) {
+  clipping_at(128);
+  if (!failures) clipping_at(2048);
 }
 
 /* The tetra scene scaled by 2^-10 and 2^10 (view, hither and light with it) renders the same
