@@ -36,3 +36,8 @@ if(TARGET delta_render_core)
   add_executable(delta_sortlast${DELTA_SUFFIX} ${DELTA_COMPOSE_DIR}/sortlast_main.cpp)
   target_link_libraries(delta_sortlast${DELTA_SUFFIX} PRIVATE delta_sortlast_core)
 endif()
+
+if(DELTA_SMPI AND NOT DELTA_BUILD_TESTS)
+  # the SMPI twins of the composition's multi-rank test programs, run by the default build
+  add_subdirectory(${PROJECT_SOURCE_DIR}/tests/compose ${PROJECT_BINARY_DIR}/tests/compose)
+endif()

@@ -14,8 +14,9 @@
  * neighbour's phase-2 queue, so phase 2 forwards each position once, with the value Z-buffering
  * left there (the queue's values are read afresh from the Z-buffer when phase 2 starts).
  * Phase 2 (x, within the row, c - 1 steps) sends those queues the same way.
- * A queue goes as bounded messages, the last one flagged; a node keeps taking its incoming
- * stream while it waits for its own sends, so no send order can deadlock. */
+ * A queue goes as bounded messages, the last one flagged. No wait can deadlock: NX completes a
+ * send whether or not its receiver has posted a receive, as long as the receiver is inside an
+ * NX call, and every wait here is one. */
 #include "compose.h"
 #include "msg_types.h"
 #include "../nx_shim/nx.h"
@@ -90,7 +91,7 @@ static void dpf_poll_receive(DpfStream* s) {
 
 static void dpf_wait_oldest_send(DpfStream* s) {
   long* mid = &s->smid[s->oldest % DPF_SENDS_IN_FLIGHT];
-  while (!msgdone(*mid)) dpf_poll_receive(s);
+  msgwait(*mid);
   *mid = -1;
   s->oldest++;
 }

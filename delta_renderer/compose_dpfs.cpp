@@ -11,9 +11,10 @@
  * take A-type messages until all r - 1 last ones came, flush the B-type buffers in phase-2
  * order, take B-type messages until all c - 1 last ones came.
  *
- * Deadlock freedom: a node waiting for one of its sends keeps taking B-type messages (which
- * only Z-buffer) and, unless it is waiting for a B-type send, A-type ones as well (which may
- * fill B-type buffers). So B-type sends always complete, hence A-type ones do.
+ * No wait can deadlock: NX completes a send whether or not its receiver has posted a receive
+ * (DESIGN.md, nx_shim), as long as the receiver is inside some NX call, and every wait here is
+ * one. So a node blocks in msgwait wherever the pseudo-code waits, and polls with msgdone
+ * only in the first loop, between chunks of triangles.
  */
 #include "compose.h"
 #include "msg_types.h"
@@ -34,13 +35,35 @@ struct DpfsState {
 
 static DpfsState dpfs_state; /* one frame at a time per process */
 
-static void dpfs_send(ComposeContext* ctx, DpfsOutBuffer* o, int phase, int last);
-
 static void dpfs_post(ComposeContext* ctx, int kind) {
   PixelMsgBuffer* b = &ctx->msg_recv[kind];
   dpfs_state.rmid[kind] = irecv(kind == DPFS_RECV_A ? MSG_DPFS_A : MSG_DPFS_B, b->bytes, b->capacity);
 }
 
+/* Waits for the oldest buffer in flight to o. */
+static void dpfs_wait_oldest(DpfsOutBuffer* o) {
+  int oldest = (o->fill - o->in_flight + DPFS_RING) % DPFS_RING;
+  msgwait(o->mid[oldest]);
+  o->mid[oldest] = -1;
+  o->in_flight--;
+}
+
+static void dpfs_send(ComposeContext* ctx, DpfsOutBuffer* o, int phase, int last) {
+  PixelMsgBuffer* b = &o->buf[o->fill];
+  if (last) pmb_header(b)->flags |= PIXEL_MSG_LAST;
+  long bytes = pmb_message_bytes(b);
+  o->mid[o->fill] = isend(phase == 0 ? MSG_DPFS_A : MSG_DPFS_B, b->bytes, bytes, o->node, 0);
+  ComposeCounters* c = &ctx->counters;
+  c->messages_sent[phase]++;
+  c->bytes_sent[phase] += bytes;
+  c->pixels_sent[phase] += pmb_header(b)->count;
+  o->in_flight++;
+  o->fill = (o->fill + 1) % DPFS_RING;
+  if (o->in_flight == DPFS_RING) dpfs_wait_oldest(o); /* the ring is full */
+  pmb_reset(&o->buf[o->fill]);
+}
+
+/* A completed receive of kind: place its pixels, post the next unless it was the last. */
 static void dpfs_take(ComposeContext* ctx, int kind) {
   PixelMsgBuffer* b = &ctx->msg_recv[kind];
   long type = kind == DPFS_RECV_A ? MSG_DPFS_A : MSG_DPFS_B;
@@ -74,62 +97,23 @@ static void dpfs_take(ComposeContext* ctx, int kind) {
   else dpfs_state.rmid[kind] = -1;
 }
 
-/* Takes what has arrived; A-type only when allowed (not while waiting for a B-type send). */
-static int dpfs_poll(ComposeContext* ctx, int take_a) {
-  int took = 0;
-  for (;;) {
-    int any = 0;
-    if (dpfs_state.rmid[DPFS_RECV_B] >= 0 && msgdone(dpfs_state.rmid[DPFS_RECV_B])) {
-      dpfs_take(ctx, DPFS_RECV_B);
-      any = 1;
-    }
-    if (take_a && dpfs_state.rmid[DPFS_RECV_A] >= 0 && msgdone(dpfs_state.rmid[DPFS_RECV_A])) {
-      dpfs_take(ctx, DPFS_RECV_A);
-      any = 1;
-    }
-    if (!any) return took;
-    took = 1;
-  }
-}
-
-/* Waits for the oldest buffer in flight to o while taking incoming messages. */
-static void dpfs_wait_oldest(ComposeContext* ctx, DpfsOutBuffer* o, int phase) {
-  int oldest = (o->fill - o->in_flight + DPFS_RING) % DPFS_RING;
-  while (!msgdone(o->mid[oldest])) dpfs_poll(ctx, phase == 0);
-  o->mid[oldest] = -1;
-  o->in_flight--;
-}
-
-static void dpfs_send(ComposeContext* ctx, DpfsOutBuffer* o, int phase, int last) {
-  PixelMsgBuffer* b = &o->buf[o->fill];
-  if (last) pmb_header(b)->flags |= PIXEL_MSG_LAST;
-  long bytes = pmb_message_bytes(b);
-  o->mid[o->fill] = isend(phase == 0 ? MSG_DPFS_A : MSG_DPFS_B, b->bytes, bytes, o->node, 0);
-  ComposeCounters* c = &ctx->counters;
-  c->messages_sent[phase]++;
-  c->bytes_sent[phase] += bytes;
-  c->pixels_sent[phase] += pmb_header(b)->count;
-  o->in_flight++;
-  o->fill = (o->fill + 1) % DPFS_RING;
-  if (o->in_flight == DPFS_RING) dpfs_wait_oldest(ctx, o, phase); /* the ring is full */
-  pmb_reset(&o->buf[o->fill]);
-}
-
 void compose_dpfs_emit(ComposeContext* ctx, uint32_t t, pixel_t key) {
   const int owner = ctx->map.owner[t], cols = ctx->opt.cols;
   const int orow = owner / cols;
   ComposeCounters* c = &ctx->counters;
   c->active_pixels++;
   c->bytes_packed += sizeof(QueuedPixel);
+  DpfsOutBuffer* o;
+  int phase;
   if (orow != ctx->my_row) {
-    DpfsOutBuffer* o = &ctx->dpfs_out_a[orow];
-    pmb_append(&o->buf[o->fill], t, key);
-    if (pmb_full(&o->buf[o->fill])) dpfs_send(ctx, o, 0, 0);
+    o = &ctx->dpfs_out_a[orow];
+    phase = 0;
   } else {
-    DpfsOutBuffer* o = &ctx->dpfs_out_b[owner % cols];
-    pmb_append(&o->buf[o->fill], t, key);
-    if (pmb_full(&o->buf[o->fill])) dpfs_send(ctx, o, 1, 0);
+    o = &ctx->dpfs_out_b[owner % cols];
+    phase = 1;
   }
+  pmb_append(&o->buf[o->fill], t, key);
+  if (pmb_full(&o->buf[o->fill])) dpfs_send(ctx, o, phase, 0);
 }
 
 void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
@@ -153,24 +137,35 @@ void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
   for (int64_t first = 0; first < num_items; first += n) {
     int64_t count = num_items - first < n ? num_items - first : n;
     render_chunk(user, first, count, zbuf);
-    /* one msgdone per check, A and B in turn: each call that finds nothing costs a trip
-     * through MPI's progress engine */
+    /* one msgdone per check, A and B in turn: a call that finds nothing costs a trip through
+     * the message layer's progress engine */
     int kind = (int)(ctx->counters.polls++ & 1);
     if (dpfs_state.rmid[kind] < 0) kind ^= 1;
     while (dpfs_state.rmid[kind] >= 0 && msgdone(dpfs_state.rmid[kind])) dpfs_take(ctx, kind);
   }
   *rend_end = dclock();
 
-  /* flush the A-type buffers in the order of DPF's phase 1, then the second loop */
+  /* flush the A-type buffers in the order of DPF's phase 1; second loop: until every last
+   * A-type message is in (B-type ones that come meanwhile are taken too) */
   for (int j = 1; j < r; j++) dpfs_send(ctx, &ctx->dpfs_out_a[(i + j) % r], 0, 1);
-  while (dpfs_state.rmid[DPFS_RECV_A] >= 0) dpfs_poll(ctx, 1);
+  while (dpfs_state.rmid[DPFS_RECV_A] >= 0) {
+    if (dpfs_state.rmid[DPFS_RECV_B] >= 0 && msgdone(dpfs_state.rmid[DPFS_RECV_B])) {
+      dpfs_take(ctx, DPFS_RECV_B);
+      continue;
+    }
+    msgwait(dpfs_state.rmid[DPFS_RECV_A]);
+    dpfs_take(ctx, DPFS_RECV_A);
+  }
 
-  /* flush the B-type buffers in the order of phase 2, then the third loop */
+  /* flush the B-type buffers in the order of phase 2; third loop: until every last B-type */
   for (int j = 1; j < c; j++) dpfs_send(ctx, &ctx->dpfs_out_b[(jc + j) % c], 1, 1);
-  while (dpfs_state.rmid[DPFS_RECV_B] >= 0) dpfs_poll(ctx, 0);
+  while (dpfs_state.rmid[DPFS_RECV_B] >= 0) {
+    msgwait(dpfs_state.rmid[DPFS_RECV_B]);
+    dpfs_take(ctx, DPFS_RECV_B);
+  }
 
   for (int k = 0; k < r; k++)
-    while (k != i && ctx->dpfs_out_a[k].in_flight > 0) dpfs_wait_oldest(ctx, &ctx->dpfs_out_a[k], 0);
+    while (k != i && ctx->dpfs_out_a[k].in_flight > 0) dpfs_wait_oldest(&ctx->dpfs_out_a[k]);
   for (int k = 0; k < c; k++)
-    while (k != jc && ctx->dpfs_out_b[k].in_flight > 0) dpfs_wait_oldest(ctx, &ctx->dpfs_out_b[k], 1);
+    while (k != jc && ctx->dpfs_out_b[k].in_flight > 0) dpfs_wait_oldest(&ctx->dpfs_out_b[k]);
 }

@@ -1,12 +1,17 @@
 # tests/compose (issue 5): the composition contract, the region maps, the distribution, the gather.
 set(COMPOSE_TEST_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 
+# the SMPI sub-build builds the simulated twins of the multi-rank programs only
+add_executable(compose_contract${DELTA_SUFFIX} compose_contract.cpp)
+target_link_libraries(compose_contract${DELTA_SUFFIX} PRIVATE compose_synth)
+if(DELTA_SMPI)
+  return()
+endif()
+
 add_executable(compose_units compose_units.cpp)
 target_link_libraries(compose_units PRIVATE delta_compose)
 add_test(NAME compose.units COMMAND compose_units)
 
-add_executable(compose_contract compose_contract.cpp)
-target_link_libraries(compose_contract PRIVATE compose_synth)
 foreach(np 1 2 3 4 6 8)
   delta_add_mpi_test(NAME compose.contract.np${np} NP ${np} TIMEOUT 150 COMMAND $<TARGET_FILE:compose_contract>)
 endforeach()
@@ -18,3 +23,79 @@ foreach(np 1 3 4)
   delta_add_mpi_test(NAME compose.distribute.np${np} NP ${np} TIMEOUT 90
                      COMMAND $<TARGET_FILE:compose_distribute_test> ${CMAKE_CURRENT_BINARY_DIR})
 endforeach()
+
+# The same contract on the simulated Delta (SMPI), at 64 nodes always and at 512 nodes with
+# -DDELTA_LONG_TESTS=ON (the simulation of 512 ranks takes many minutes of one core).
+option(DELTA_LONG_TESTS "also run the long SMPI tests (512 simulated nodes)" OFF)
+if(DELTA_HAVE_SMPI)
+  set(smpi_counts 64)
+  if(DELTA_LONG_TESTS)
+    list(APPEND smpi_counts 512)
+  endif()
+  foreach(np ${smpi_counts})
+    add_test(NAME compose.smpi.contract.np${np}
+             COMMAND sh ${DELTA_SMPIRUN_DELTA} -np ${np}
+                     ${DELTA_SMPI_BIN_DIR}/tests/compose/compose_contract_smpi --quick)
+    set_tests_properties(compose.smpi.contract.np${np} PROPERTIES TIMEOUT 1800 LABELS smpi
+                         PASS_REGULAR_EXPRESSION "compose_contract: ${np} nodes, [0-9]+ cases per node, 0 failures")
+  endforeach()
+endif()
+
+# delta_sortlast on 4 ranks: every scheme's gathered picture equals the one-node render (--check)
+# for all 20 frames of the zoom-in at a low resolution; DPFS/DPFSL poll every 300 triangles here to
+# bound CI time under mpi_yield_when_idle (the default 30 runs in compose.check.dpfsl.default).
+if(TARGET delta_sortlast)
+  set(SORTLAST $<TARGET_FILE:delta_sortlast>)
+  set(EXPECT ${CMAKE_COMMAND})
+  set(EXPECT_SCRIPT -P ${COMPOSE_TEST_DIR}/run_expect.cmake)
+  foreach(scheme bs pp ppb dpf dpfl dpfs dpfsl)
+    set(extra "")
+    if(scheme MATCHES "^dpfs")
+      set(extra --poll-every 300)
+    endif()
+    delta_add_mpi_test(NAME compose.check.${scheme}.teapot NP 4 TIMEOUT 120
+                       COMMAND ${SORTLAST} --scene teapot --scheme ${scheme} --check --res 64 --quiet ${extra})
+  endforeach()
+  delta_add_mpi_test(NAME compose.check.dpfsl.default NP 4 TIMEOUT 120
+                     COMMAND ${SORTLAST} --scene teapot --scheme dpfsl --check --res 128 --frame 20 --quiet)
+  # the other scenes, the last frame (fullest screen), a sparse and a full scheme
+  foreach(scene tetra lattice tree mountain)
+    foreach(scheme dpfl ppb)
+      delta_add_mpi_test(NAME compose.check.${scheme}.${scene} NP 4 TIMEOUT 120
+                         COMMAND ${SORTLAST} --scene ${scene} --scheme ${scheme} --check --res 64 --frame 20 --quiet)
+    endforeach()
+  endforeach()
+  # other shapes and distributions
+  delta_add_mpi_test(NAME compose.check.dpf.mesh4x1.interleave NP 4 TIMEOUT 120
+                     COMMAND ${SORTLAST} --scene teapot --scheme dpf --mesh 4x1 --distribute interleave --check --res 64 --frame 10 --quiet)
+  delta_add_mpi_test(NAME compose.check.pp.mesh3x2.group NP 6 TIMEOUT 120
+                     COMMAND ${SORTLAST} --scene teapot --scheme pp --mesh 3x2 --distribute group --check --res 64 --frame 10 --quiet)
+  delta_add_mpi_test(NAME compose.check.dpfs.np3 NP 3 TIMEOUT 120
+                     COMMAND ${SORTLAST} --scene teapot --scheme dpfs --check --res 64 --frame 1 --quiet)
+  # fewer triangles than nodes (node 3 gets none), and a frame with nothing on screen
+  delta_add_mpi_test(NAME compose.check.three_triangles NP 4 TIMEOUT 120
+                     COMMAND ${SORTLAST} --scene ${COMPOSE_TEST_DIR}/data/three.nff --scheme dpfsl --check --frames 2 --quiet)
+  delta_add_mpi_test(NAME compose.check.empty_frame NP 4 TIMEOUT 120
+                     COMMAND ${SORTLAST} --scene ${COMPOSE_TEST_DIR}/data/backfacing.nff --scheme ppb --check --frames 2 --quiet)
+  # bad use: a clear message, a non-zero exit on every rank, no hang
+  set(MPI_RUN ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS})
+  add_test(NAME compose.bad.bs_on_6
+           COMMAND ${EXPECT} -DEXPECT=nonzero "-DREGEX=power-of-two.*6 nodes"
+                   "-DCMD=${MPI_RUN};-np;6;${SORTLAST};--scene;teapot;--scheme;bs" ${EXPECT_SCRIPT})
+  add_test(NAME compose.bad.mesh_does_not_fit
+           COMMAND ${EXPECT} -DEXPECT=nonzero "-DREGEX=--mesh 3x2"
+                   "-DCMD=${MPI_RUN};-np;4;${SORTLAST};--scene;teapot;--mesh;3x2" ${EXPECT_SCRIPT})
+  add_test(NAME compose.bad.unknown_scheme
+           COMMAND ${EXPECT} -DEXPECT=nonzero "-DREGEX=--scheme: 'dpx'"
+                   "-DCMD=${MPI_RUN};-np;2;${SORTLAST};--scene;teapot;--scheme;dpx" ${EXPECT_SCRIPT})
+  add_test(NAME compose.bad.missing_scene
+           COMMAND ${EXPECT} -DEXPECT=nonzero "-DREGEX=/nonexistent.tri: cannot open"
+                   "-DCMD=${MPI_RUN};-np;3;${SORTLAST};--scene;/nonexistent.tri;--scheme;dpfl" ${EXPECT_SCRIPT})
+  # --dump-subimages: one .zc per rank, 64 x 64 x (4 + 4) bytes
+  set(DUMP ${CMAKE_CURRENT_BINARY_DIR}/dump)
+  add_test(NAME compose.dump_subimages
+           COMMAND ${EXPECT} -DEXPECT=zero "-DFILES=${DUMP}/rank-000.zc=32768;${DUMP}/rank-001.zc=32768"
+                   "-DCMD=${MPI_RUN};-np;2;${SORTLAST};--scene;teapot;--res;64;--frame;20;--quiet;--dump-subimages;${DUMP};--report;${DUMP}/report.json" ${EXPECT_SCRIPT})
+  set_tests_properties(compose.bad.bs_on_6 compose.bad.mesh_does_not_fit compose.bad.unknown_scheme
+                       compose.bad.missing_scene compose.dump_subimages PROPERTIES TIMEOUT 60 PROCESSORS 2)
+endif()

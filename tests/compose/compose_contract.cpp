@@ -11,18 +11,24 @@
  * of two must be refused by every node with a message saying so.
  *
  *   mpirun -np N compose_contract [--big]   (--big adds 512 x 512 screens)
+ *   smpirun ... compose_contract_smpi --quick  (64 and 512 simulated nodes: the default shape and
+ *       its transpose, a 64 x 64 screen, three kinds of image, one frame; the final regions are
+ *       checked through the gather only, so that no node redraws all N sub-images)
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <x86intrin.h>
 
 #include "compose.h"
 #include "gather.h"
+#include "logical_mesh.h"
 #include "nx.h"
 #include "synth.h"
 
 static int g_failures = 0;
 static int g_cases = 0;
+static int g_quick = 0;
 
 #define CHECK(cond, ...)                                        \
   do {                                                          \
@@ -64,7 +70,7 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
   opt.cols = cols;
   opt.buffer_bytes = buffer_bytes;
   opt.message_bytes = message_bytes;
-  opt.poll_every = 3;
+  opt.poll_every = g_quick ? COMPOSE_DEFAULT_POLL_EVERY : 3;
   opt.audit = 1;
   ComposeContext ctx;
   char err[256];
@@ -84,10 +90,12 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
   const int64_t z = (int64_t)width * height;
   pixel_t* zbuf = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
   pixel_t* ref = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
-  for (int frame = 0; frame < 2; frame++) {
+  for (int frame = 0; frame < (g_quick ? 1 : 2); frame++) {
     SynthImage img = {kind, (uint32_t)(1000 * frame + 17 * kind + width), width, height, n_nodes};
     for (int64_t t = 0; t < z; t++) ref[t] = zbuf[t] = PIXEL_EMPTY;
-    for (int n = 0; n < n_nodes; n++) synth_draw(&img, n, 0, synth_items(&img, n), ref, NULL);
+    const int check_region = !g_quick || me == 0;
+    if (check_region)
+      for (int n = 0; n < n_nodes; n++) synth_draw(&img, n, 0, synth_items(&img, n), ref, NULL);
     int64_t active_outside_row = 0;
     if (!overlapped) {
       synth_draw(&img, me, 0, synth_items(&img, me), zbuf, NULL);
@@ -107,7 +115,7 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
     const RunSet* own = &ctx.map.node_sets[me];
     const PixelRun* runs = region_node_runs(&ctx.map, me);
     int64_t wrong = 0, first_wrong = -1;
-    for (int32_t k = 0; k < own->count; k++)
+    for (int32_t k = 0; check_region && k < own->count; k++)
       for (int32_t t = runs[k].begin; t < runs[k].end; t++)
         if (zbuf[t] != ref[t]) {
           if (first_wrong < 0) first_wrong = t;
@@ -151,6 +159,9 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
       CHECK(bad == 0, "frame %d: gathered image differs in %lld pixels", frame, (long long)bad);
     }
   }
+  if (g_quick && me == 0 && getenv("COMPOSE_CONTRACT_TIMES")) {
+    printf("%.3f Gcycles: %s\n", (double)__rdtsc() * 1e-9, label); /* SMPI does not virtualise it */
+  }
   free(zbuf);
   free(ref);
   gather_free(&gather);
@@ -160,25 +171,44 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
 int main(int argc, char** argv) {
   nx_init(&argc, &argv);
   int big = argc > 1 && strcmp(argv[1], "--big") == 0;
+  g_quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
   const int n_nodes = (int)numnodes();
+  if (g_quick) {
+    LogicalMesh m = mesh_default_shape(n_nodes);
+    const int shapes[2][2] = {{(int)m.rows, (int)m.columns}, {(int)m.columns, (int)m.rows}};
+    const int kinds[3] = {SYNTH_COVER38, SYNTH_SOME_EMPTY, SYNTH_EMPTY};
+    /* beyond 64 nodes the simulation's own cost per case dominates: one shape, one image */
+    const int num_shapes = n_nodes > 64 || m.rows == m.columns ? 1 : 2;
+    const int num_kinds = n_nodes > 64 ? 1 : 3;
+    for (int sh = 0; sh < num_shapes; sh++)
+      for (int scheme = 0; scheme < SCHEME_COUNT; scheme++)
+        for (int k = 0; k < num_kinds; k++) {
+          run_case(shapes[sh][0], shapes[sh][1], scheme, 64, 64, kinds[k], 0, COMPOSE_DEFAULT_BUFFER_BYTES,
+                   COMPOSE_DEFAULT_MESSAGE_BYTES);
+          if (compose_scheme_overlaps_rendering(scheme))
+            run_case(shapes[sh][0], shapes[sh][1], scheme, 64, 64, kinds[k], 1, 256, COMPOSE_DEFAULT_MESSAGE_BYTES);
+        }
+  }
   struct { int w, h; } sizes[] = {{64, 64}, {37, 29}, {512, 512}};
   const int num_sizes = big ? 3 : 2;
-  for (int rows = 1; rows <= n_nodes; rows++) {
+  for (int rows = 1; rows <= n_nodes && !g_quick; rows++) {
     if (n_nodes % rows) continue;
     const int cols = n_nodes / rows;
     for (int scheme = 0; scheme < SCHEME_COUNT; scheme++) {
       for (int sz = 0; sz < num_sizes; sz++) {
         for (int kind = 0; kind < SYNTH_KINDS; kind++) {
-          if (sz == 2 && kind != SYNTH_COVER38 && kind != SYNTH_FULL) continue;
+          /* the odd size for the kinds whose splits matter; 512 x 512 for the realistic one */
+          if (sz == 1 && kind != SYNTH_BLOBS && kind != SYNTH_SOME_EMPTY && kind != SYNTH_FULL) continue;
+          if (sz == 2 && kind != SYNTH_COVER38) continue;
           const int w = sizes[sz].w, h = sizes[sz].h;
           run_case(rows, cols, scheme, w, h, kind, 0, COMPOSE_DEFAULT_BUFFER_BYTES,
                    COMPOSE_DEFAULT_MESSAGE_BYTES);
           if (scheme == SCHEME_BS && (n_nodes & (n_nodes - 1)) != 0) break; /* refused once is enough */
           if (compose_scheme_overlaps_rendering(scheme)) {
             run_case(rows, cols, scheme, w, h, kind, 1, COMPOSE_DEFAULT_BUFFER_BYTES, COMPOSE_DEFAULT_MESSAGE_BYTES);
-            if (sz == 0) run_case(rows, cols, scheme, w, h, kind, 1, 64, COMPOSE_DEFAULT_MESSAGE_BYTES);
+            if (sz == 1) run_case(rows, cols, scheme, w, h, kind, 1, 64, COMPOSE_DEFAULT_MESSAGE_BYTES);
           }
-          if ((scheme == SCHEME_DPF || scheme == SCHEME_DPFL) && sz == 0)
+          if ((scheme == SCHEME_DPF || scheme == SCHEME_DPFL) && sz == 1)
             run_case(rows, cols, scheme, w, h, kind, 0, COMPOSE_DEFAULT_BUFFER_BYTES, 64);
         }
         if (scheme == SCHEME_BS && (n_nodes & (n_nodes - 1)) != 0) break;
