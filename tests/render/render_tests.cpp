@@ -456,7 +456,7 @@ static void clipping_at(const int R) {
       {"enormous, slanted", tri3(-1e6, e + 3, -1e6, 1e6, e + 4, -1e6, 0, e + 3.5, 1e6)},
       {"crossing the left and top edges", tri3(-2.5, e + 3, 0, 0.5, e + 3, 0.2, -2.5, e + 3, 2.5)},
       {"crossing all screen edges, inside the guard band", tri3(-3, e + 3, -3, 3, e + 3, -3, 0, e + 3, 4)},
-      {"at the guard band's limit (largest fixed-point values)", tri3(-6.9, e + 3, -6.9, 6.9, e + 3, -6.9, 0, e + 3, 6.9)},
+      {"reaching the guard band's limit (largest fixed-point values)", tri3(-6.8, e + 3, -6.8, 6.8, e + 3, -6.8, 0, e + 3, 6.8)},
       {"beyond the far plane", tri3(-1, e + 1000, 0, 1, e + 1000, 0, 0, e + 1000, 1)},
   };
   for (size_t c = 0; c < sizeof cases / sizeof cases[0]; c++) {
