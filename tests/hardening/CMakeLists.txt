@@ -132,8 +132,9 @@ set_tests_properties(hardening.spdgen_list_formulas PROPERTIES TIMEOUT 60 LABELS
 
 # Valgrind memcheck of the tools on small scenes, good and bad input (the sanitizer pass covers
 # the rest; memcheck also sees uninitialised reads, which ASan does not).
+# Not in the sanitizer build: valgrind cannot run ASan-instrumented programs.
 find_program(HARD_VALGRIND valgrind)
-if(HARD_VALGRIND)
+if(HARD_VALGRIND AND NOT DELTA_SANITIZE)
   function(hard_memcheck name exit)
     string(REPLACE ";" "|" cmd "${ARGN}")
     add_test(NAME hardening.memcheck.${name}
