@@ -27,7 +27,8 @@ status=0
 for h in $HARNESSES; do
   "$CXX" $FLAGS -fsanitize=fuzzer "fuzz/fuzz_$h.cpp" $OBJS -o "$OUT/fuzz_$h"
   mkdir -p "$OUT/corpus_$h" "$OUT/crashes/$h"
-  seeds="fuzz/corpus/$h fuzz/regressions/$h"
+  seeds="fuzz/corpus/$h"
+  [ -d "fuzz/regressions/$h" ] && seeds="$seeds fuzz/regressions/$h" # git keeps no empty folder
   [ "$h" = nff ] && seeds="$seeds tests/data"
   echo "== fuzz_$h: ${SECONDS_EACH} s (corpus $OUT/corpus_$h, seeds $seeds)"
   # the first folder collects new inputs; the seed folders are only read
