@@ -27,6 +27,17 @@ foreach(h nff tri)
                        PASS_REGULAR_EXPRESSION "no invariant broken")
 endforeach()
 
+# The sanitizer pass's Open MPI leak suppressions hide MPI's leaks and only those.
+if(DELTA_SANITIZE AND NOT DELTA_SMPI AND DELTA_MPIEXEC)
+  add_executable(asan_mpi_leak asan_mpi_leak.c)
+  target_link_libraries(asan_mpi_leak PRIVATE MPI::MPI_C)
+  delta_add_mpi_test(NAME hardening.asan_mpi_leak NP 2 TIMEOUT 60 COMMAND $<TARGET_FILE:asan_mpi_leak>)
+  set_tests_properties(hardening.asan_mpi_leak PROPERTIES
+    ENVIRONMENT "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_mpi.supp:print_suppressions=0:fast_unwind_on_malloc=0"
+    PASS_REGULAR_EXPRESSION "SUMMARY: AddressSanitizer: 777 byte\\(s\\) leaked in 1 allocation\\(s\\)"
+    FAIL_REGULAR_EXPRESSION "AddressSanitizer: [0-9]*[0-689][0-9]* byte;AddressSanitizer: (7|77|7777+) byte;leaked in ([02-9]|[0-9][0-9]+) allocation")
+endif()
+
 # Bad input on the command line: exact exit status, one-line message naming the problem,
 # nothing on stdout, no output file or temporary left.
 if(NOT TARGET spdgen OR NOT TARGET spdstat)
