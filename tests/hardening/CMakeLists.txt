@@ -27,6 +27,14 @@ foreach(h nff tri)
                        PASS_REGULAR_EXPRESSION "no invariant broken")
 endforeach()
 
+# A .tri file that shrinks while it is streamed.
+add_executable(test_tri_shrink test_tri_shrink.cpp)
+target_link_libraries(test_tri_shrink PRIVATE spd)
+target_include_directories(test_tri_shrink PRIVATE ${PROJECT_SOURCE_DIR}/tests/spd
+                           ${PROJECT_SOURCE_DIR}/spd_tools)
+add_test(NAME hardening.tri_shrink COMMAND test_tri_shrink ${HARD_TMP})
+set_tests_properties(hardening.tri_shrink PROPERTIES TIMEOUT 60 LABELS hardening)
+
 # The sanitizer pass's Open MPI leak suppressions hide MPI's leaks and only those.
 if(DELTA_SANITIZE AND NOT DELTA_SMPI AND DELTA_MPIEXEC)
   add_executable(asan_mpi_leak asan_mpi_leak.c)
