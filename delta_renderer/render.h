@@ -55,10 +55,11 @@ struct RenderSettings {
                           bounding sphere just fills the field of view (frame_setup.cpp);
                           0 = the scene's own (zoom_defaults) */
   float zoom_end;      /* the same for the last frame */
-  int geometry_only;   /* benchmark: run steps 1-5 (and setup) but draw nothing */
-  /* The scene's bounding box, which fits near and far (frame_setup). When have_bounds is 0
-   * frame_setup computes it from scene->tris; on N nodes, where each holds only part of the
-   * scene, every node must set the bounds of the WHOLE scene here, or the depths differ. */
+  int geometry_only;   /* benchmark: run steps 1-5 and the lighting, but draw nothing */
+  /* The scene's bounding box: the zoom-in looks at its centre from a distance set by its size,
+   * and near and far are fitted to it (frame_setup.cpp). When have_bounds is 0 frame_setup
+   * computes it from scene->tris; on N nodes, where each holds only part of the scene, every
+   * node must set the bounds of the WHOLE scene here, or the views and depths differ. */
   int have_bounds;
   float bounds_lo[3], bounds_hi[3];
 };
