@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   const char* format = "tri";
   const char* out_path = NULL;
   int size_factor = 0, primitives = 0, count_only = 0;
+  int res_given[2] = {0, 0}; /* --sphere-res, --cone-res as typed (opts maps 0 to -1) */
   SpdOptions opts;
   spd_options_default(&opts);
   for (int i = 1; i < argc; i++) {
@@ -91,10 +92,12 @@ int main(int argc, char** argv) {
       opts.teapot_checkerboard = 1;
     } else if (!strcmp(a, "--sphere-res")) {
       if (parse_int(a, next, &opts.sphere_resolution) != 0) return 2;
+      res_given[0] = opts.sphere_resolution;
       if (opts.sphere_resolution == 0) opts.sphere_resolution = -1; /* 0 would mean default */
       i++;
     } else if (!strcmp(a, "--cone-res")) {
       if (parse_int(a, next, &opts.cone_resolution) != 0) return 2;
+      res_given[1] = opts.cone_resolution;
       if (opts.cone_resolution == 0) opts.cone_resolution = -1;
       i++;
     } else if (!strcmp(a, "--count")) {
@@ -130,7 +133,7 @@ int main(int argc, char** argv) {
     const char* res_opt[2] = {"--sphere-res", "--cone-res"};
     for (int k = 0; k < 2; k++)
       if (res[k] != 0 && (res[k] < 1 || res[k] > 64)) {
-        fprintf(stderr, "spdgen: %s %d out of range 1..64\n", res_opt[k], res[k] == -1 ? 0 : res[k]);
+        fprintf(stderr, "spdgen: %s %d out of range 1..64\n", res_opt[k], res_given[k]);
         return 2;
       }
   }
