@@ -76,7 +76,7 @@ int main(int argc, char** argv) {
       format = next;
       i++;
     } else if (!strcmp(a, "-o")) {
-      if (!next) {
+      if (!next || !*next) {
         fprintf(stderr, "spdgen: -o needs a file name\n");
         return 2;
       }
