@@ -2,10 +2,12 @@
  * same synthetic frame for every scheme and node count: SYNTH_COVER38's discs (about 38% of the
  * screen covered in all, as in the IceT figures the issue quotes) dealt round the nodes.
  *
- * Per scheme: Comp = from a gsync'ed start to this node's region composed, the maximum over
- * nodes, median and best of --reps frames; Total = drawing the sub-image (the fake renderer)
- * plus composing, which is where DPFS/DPFSL's overlap shows; pixels and bytes sent per node per
- * frame. Prints figures; never fails on speed.
+ * Per scheme, each the maximum over nodes after a gsync'ed start, median (and best) of --reps
+ * frames: Comp = the paper's Comp, after the scheme's pre-processing (PPB's boxes, DPF's queues,
+ * which §5 counts in Rend); All = pre-processing and Comp, from a finished sub-image to the
+ * composed region, which is what a compositing library such as IceT is timed on; Total =
+ * drawing the sub-image (the fake renderer) and composing, where DPFS/DPFSL's overlap shows.
+ * Also pixels, bytes and messages sent per node per frame. Prints figures; never fails on speed.
  *
  *   mpirun -np N compose_bench [--res 512] [--reps 40] [--buffer-bytes 4096] [--poll-every 30]
  *                              [--mesh RxC]
@@ -60,6 +62,7 @@ int main(int argc, char** argv) {
   pixel_t* zbuf = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
   pixel_t* image = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
   double* comp = (double*)malloc(sizeof(double) * reps);
+  double* all = (double*)malloc(sizeof(double) * reps);
   double* total = (double*)malloc(sizeof(double) * reps);
   /* coverage of the whole frame, and of this node's sub-image */
   for (int64_t t = 0; t < z; t++) image[t] = PIXEL_EMPTY;
@@ -71,10 +74,10 @@ int main(int argc, char** argv) {
     printf("compose_bench: %d ranks, mesh %ld x %ld, %d x %d, %.1f%% of the screen covered, %d frames per scheme,"
            " buffer %d bytes, poll every %d items\n",
            nodes, mesh.rows, mesh.columns, res, res, coverage * 100.0, reps, buffer_bytes, poll_every);
-    printf("%-6s %12s %12s %12s %14s %14s %10s\n", "scheme", "comp med ms", "comp min ms", "total med ms",
+    printf("%-6s %11s %11s %11s %11s %12s %12s %10s\n", "scheme", "comp ms", "(best)", "all ms", "total ms",
            "pixels/node", "bytes/node", "msgs/node");
   }
-  double dpfl_comp = 0, pp_comp = 0;
+  double dpfl_comp = 0, dpfl_all = 0, dpfl_total = 0, dpfsl_total = 0, pp_comp = 0;
   for (int scheme = 0; scheme < SCHEME_COUNT; scheme++) {
     ComposeOptions opt;
     compose_options_default(&opt);
@@ -93,13 +96,15 @@ int main(int argc, char** argv) {
     const int overlapped = compose_scheme_overlaps_rendering(scheme);
     long sent[3] = {0, 0, 0}, work[3];
     for (int rep = 0; rep < reps + 2; rep++) { /* two warm-up frames */
-      double c_time, t_time;
+      double c_time, a_time, t_time, prepared;
       /* Comp alone, the sub-image ready */
       memcpy(zbuf, image, (size_t)z * sizeof(pixel_t));
       gsync();
       double t0 = dclock();
-      compose_frame(&ctx, zbuf);
-      c_time = dclock() - t0;
+      compose_frame_split(&ctx, zbuf, &prepared);
+      double t1 = dclock();
+      c_time = t1 - prepared;
+      a_time = t1 - t0;
       if (rep == reps + 1) {
         sent[0] = (long)(ctx.counters.pixels_sent[0] + ctx.counters.pixels_sent[1]);
         sent[1] = (long)(ctx.counters.bytes_sent[0] + ctx.counters.bytes_sent[1]);
@@ -119,32 +124,42 @@ int main(int argc, char** argv) {
         compose_frame(&ctx, zbuf);
       }
       t_time = dclock() - t0;
-      double m[2] = {c_time, t_time}, mw[2];
-      gdhigh(m, 2, mw);
+      double m[3] = {c_time, a_time, t_time}, mw[3];
+      gdhigh(m, 3, mw);
       if (rep >= 2) {
         comp[rep - 2] = m[0];
-        total[rep - 2] = m[1];
+        all[rep - 2] = m[1];
+        total[rep - 2] = m[2];
       }
     }
     gisum(sent, 3, work);
     qsort(comp, reps, sizeof(double), cmp_double);
+    qsort(all, reps, sizeof(double), cmp_double);
     qsort(total, reps, sizeof(double), cmp_double);
     if (me == 0)
-      printf("%-6s %12.3f %12.3f %12.3f %14.0f %14.0f %10.1f\n", compose_scheme_name(scheme), comp[reps / 2] * 1e3,
-             comp[0] * 1e3, total[reps / 2] * 1e3, (double)sent[0] / nodes, (double)sent[1] / nodes,
-             (double)sent[2] / nodes);
-    if (scheme == SCHEME_DPFL) dpfl_comp = comp[reps / 2];
+      printf("%-6s %11.3f %11.3f %11.3f %11.3f %12.0f %12.0f %10.1f\n", compose_scheme_name(scheme),
+             comp[reps / 2] * 1e3, comp[0] * 1e3, all[reps / 2] * 1e3, total[reps / 2] * 1e3,
+             (double)sent[0] / nodes, (double)sent[1] / nodes, (double)sent[2] / nodes);
+    if (scheme == SCHEME_DPFL) {
+      dpfl_comp = comp[reps / 2];
+      dpfl_all = all[reps / 2];
+      dpfl_total = total[reps / 2];
+    }
+    if (scheme == SCHEME_DPFSL) dpfsl_total = total[reps / 2];
     if (scheme == SCHEME_PP) pp_comp = comp[reps / 2];
     compose_free(&ctx);
   }
   if (me == 0) {
     const double icet = nodes <= 2 ? 1.0 : nodes <= 4 ? 1.9 : 3.3;
-    printf("DPFL comp %.3f ms vs IceT's best %.1f ms (issue's figure for %d ranks); PP / DPFL = %.1fx\n",
-           dpfl_comp * 1e3, icet, nodes <= 2 ? 2 : nodes <= 4 ? 4 : 8, dpfl_comp > 0 ? pp_comp / dpfl_comp : 0.0);
+    printf("DPFL: comp %.3f ms, all %.3f ms; IceT's best %.1f ms (the issue's figure for %d ranks);"
+           " PP comp / DPFL comp = %.1fx; DPFSL total / DPFL total = %.2f\n",
+           dpfl_comp * 1e3, dpfl_all * 1e3, icet, nodes <= 2 ? 2 : nodes <= 4 ? 4 : 8,
+           dpfl_comp > 0 ? pp_comp / dpfl_comp : 0.0, dpfl_total > 0 ? dpfsl_total / dpfl_total : 0.0);
   }
   free(zbuf);
   free(image);
   free(comp);
+  free(all);
   free(total);
   return 0;
 }

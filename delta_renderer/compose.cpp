@@ -155,8 +155,7 @@ int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, 
       o->node = is_a ? (long)idx * opt->cols + ctx->my_col : (long)ctx->my_row * opt->cols + idx;
       for (int b = 0; b < DPFS_RING; b++) o->mid[b] = -1;
       if (is_a ? idx == ctx->my_row : idx == ctx->my_col) continue; /* no buffer to oneself */
-      for (int b = 0; b < DPFS_RING; b++)
-        if (pmb_alloc(&o->buf[b], opt->buffer_bytes) != 0) goto oom;
+      if (pmb_alloc(&o->buf[0], opt->buffer_bytes) != 0) goto oom; /* the rest when needed */
     }
     for (int k = 0; k < 2; k++)
       if (pmb_alloc(&ctx->msg_recv[k], opt->buffer_bytes) != 0) goto oom;

@@ -83,10 +83,12 @@ struct ComposeCounters {
 void compose_counters_clear(ComposeCounters* c);
 void compose_counters_add(ComposeCounters* total, const ComposeCounters* part);
 
-/* One DPFS A- or B-type destination: a small ring of buffers, one being filled and the others
- * possibly in flight, so a full buffer goes out at once without waiting for the previous one
- * (a message is complete only when its receiver next looks, up to poll_every triangles later). */
-#define DPFS_RING 4
+/* One DPFS A- or B-type destination: a ring of buffers, one being filled and the others
+ * possibly in flight, so a full buffer goes out at once and rendering goes on: a message is
+ * complete only once its receiver next looks, up to poll_every triangles later. Buffers beyond
+ * the first are allocated when first needed, so the ring costs memory only where the pixels go
+ * (at most DPFS_RING x buffer_bytes per destination). */
+#define DPFS_RING 32
 struct DpfsOutBuffer {
   PixelMsgBuffer buf[DPFS_RING];
   long mid[DPFS_RING];  /* isend of buf[k], or -1 */

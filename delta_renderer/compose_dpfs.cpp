@@ -60,6 +60,11 @@ static void dpfs_send(ComposeContext* ctx, DpfsOutBuffer* o, int phase, int last
   o->in_flight++;
   o->fill = (o->fill + 1) % DPFS_RING;
   if (o->in_flight == DPFS_RING) dpfs_wait_oldest(o); /* the ring is full */
+  if (!o->buf[o->fill].bytes && pmb_alloc(&o->buf[o->fill], ctx->opt.buffer_bytes) != 0) {
+    fprintf(stderr, "compose: node %d: out of memory for a %d-byte DPFS buffer\n", ctx->my_node,
+                    ctx->opt.buffer_bytes);
+    exit(1);
+  }
   pmb_reset(&o->buf[o->fill]);
 }
 

@@ -11,7 +11,7 @@
  * of two must be refused by every node with a message saying so.
  *
  *   mpirun -np N compose_contract [--big]   (--big adds 512 x 512 screens)
- *   smpirun ... compose_contract_smpi --quick  (64 and 512 simulated nodes: the default shape and
+ *   smpirun ... compose_contract_smpi --quick [SCHEME]  (64 and 512 simulated nodes: the default shape and
  *       its transpose, a 64 x 64 screen, three kinds of image, one frame; the final regions are
  *       checked through the gather only, so that no node redraws all N sub-images)
  */
@@ -172,6 +172,8 @@ int main(int argc, char** argv) {
   nx_init(&argc, &argv);
   int big = argc > 1 && strcmp(argv[1], "--big") == 0;
   g_quick = argc > 1 && strcmp(argv[1], "--quick") == 0;
+  /* --quick SCHEME: that scheme only (a 512-node simulation of all seven takes long) */
+  int only_scheme = g_quick && argc > 2 ? compose_scheme_parse(argv[2]) : -1;
   const int n_nodes = (int)numnodes();
   if (g_quick) {
     LogicalMesh m = mesh_default_shape(n_nodes);
@@ -182,7 +184,7 @@ int main(int argc, char** argv) {
     const int num_kinds = n_nodes > 64 ? 1 : 3;
     for (int sh = 0; sh < num_shapes; sh++)
       for (int scheme = 0; scheme < SCHEME_COUNT; scheme++)
-        for (int k = 0; k < num_kinds; k++) {
+        for (int k = 0; k < num_kinds && (only_scheme < 0 || only_scheme == scheme); k++) {
           run_case(shapes[sh][0], shapes[sh][1], scheme, 64, 64, kinds[k], 0, COMPOSE_DEFAULT_BUFFER_BYTES,
                    COMPOSE_DEFAULT_MESSAGE_BYTES);
           if (compose_scheme_overlaps_rendering(scheme))
