@@ -2,3 +2,4 @@
 # parts on N nodes: distribution, composition schemes, gather (compose.cmake, issue 5).
 include(${CMAKE_CURRENT_SOURCE_DIR}/render.cmake OPTIONAL)
 include(${CMAKE_CURRENT_SOURCE_DIR}/compose.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/accuracy.cmake OPTIONAL)

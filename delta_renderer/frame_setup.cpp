@@ -226,5 +226,15 @@ int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSetti
   setup->cull_backfaces = settings->cull_backfaces;
   setup->subpixel_mode = settings->subpixel_mode;
   setup->geometry_only = settings->geometry_only;
+  setup->accurate = settings->accurate;
+  const glm::dmat4 mvp_double = projection * modelview;
+  for (int c = 0; c < 4; c++)
+    for (int r = 0; r < 4; r++) setup->mvp_double[c * 4 + r] = mvp_double[c][r];
+  for (int c = 0; c < 3; c++) {
+    setup->eye_double[c] = eye[c];
+    setup->centre_double[c] = centre[c];
+  }
+  setup->near_double = near_z;
+  setup->far_double = far_z;
   return 0;
 }

@@ -62,6 +62,11 @@ struct RenderSettings {
    * node must set the bounds of the WHOLE scene here, or the views and depths differ. */
   int have_bounds;
   float bounds_lo[3], bounds_hi[3];
+  /* The accurate reference render (docs/ACCURACY.md): 1 selects the pipeline with every accuracy
+   * trade turned off (double-precision transform, setup and depth, no fixed-point snap, subpixel
+   * triangles kept, per-pixel lighting), drawn by accuracy_render_triangles (accuracy_render.h).
+   * 0 (the default) is the fast pipeline of render_triangles. */
+  int accurate;
 };
 
 void render_settings_default(RenderSettings* settings);
@@ -93,6 +98,12 @@ struct FrameSetup {
   int cull_backfaces;
   int subpixel_mode;
   int geometry_only;
+  int accurate; /* RenderSettings::accurate */
+  /* The same view in double, for the accurate reference render (the float matrices above are
+   * these rounded) */
+  double mvp_double[16];
+  double eye_double[3], centre_double[3];
+  double near_double, far_double;
 };
 
 /* Fill setup for frame (1-based) of num_frames of the zoom-in of scene. 0, or -1 with a message
