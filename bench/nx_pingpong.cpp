@@ -75,7 +75,9 @@ static void real_table(int rounds) {
            rounds);
     printf("%10s %12s %12s %10s %9s\n", "bytes", "MPI us", "NX us", "NX-MPI us", "overhead");
   }
-  for (long bytes = 0; bytes <= (2L << 20); bytes = bytes ? bytes * 4 : 1) {
+  static const long sizes[] = {0, 8, 64, 512, 4096, 16384, 65536, 262144, 1048576, 2097152};
+  for (int k = 0; k < (int)(sizeof sizes / sizeof sizes[0]); k++) {
+    long bytes = sizes[k];
     int reps = bytes <= 4096 ? 2000 : bytes <= (64 << 10) ? 400 : 40;
     double best_mpi = 1e30, best_nx = 1e30;
     mpi_oneway(raw, 0, 1, (int)bytes, reps / 10 + 1); /* warm-up */
@@ -91,8 +93,6 @@ static void real_table(int rounds) {
     if (me == 0)
       printf("%10ld %12.3f %12.3f %10.3f %8.1f%%\n", bytes, best_mpi * 1e6, best_nx * 1e6,
              (best_nx - best_mpi) * 1e6, 100.0 * (best_nx - best_mpi) / best_mpi);
-    if (bytes == (2L << 20))
-      break;
   }
   MPI_Comm_free(&raw);
 }

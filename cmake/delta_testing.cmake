@@ -30,7 +30,14 @@ function(delta_add_smpi_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 300)
   endif()
+  # a platform's hostfile (node n's host on line n, platforms/gen_platforms.py) goes with it
+  set(T_HOSTFILE "")
+  string(REGEX REPLACE "\\.xml$" ".hosts" T_HOSTS "${T_PLATFORM}")
+  if(EXISTS "${T_HOSTS}" AND NOT T_HOSTS STREQUAL T_PLATFORM)
+    set(T_HOSTFILE -hostfile ${T_HOSTS})
+  endif()
   add_test(NAME ${T_NAME}
-           COMMAND ${DELTA_SMPIRUN} -np ${T_NP} -platform ${T_PLATFORM} ${T_SMPI_ARGS} ${T_COMMAND})
+           COMMAND ${DELTA_SMPIRUN} -np ${T_NP} -platform ${T_PLATFORM} ${T_HOSTFILE}
+                   --log=xbt_cfg.thres:warning ${T_SMPI_ARGS} ${T_COMMAND})
   set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "smpi;${T_LABELS}")
 endfunction()

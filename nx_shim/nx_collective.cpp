@@ -1,10 +1,11 @@
 /* nx_collective.cpp: NX global operations (gsync, g{i,s,d}{sum,prod,high,low}, gior, giand,
  * gcolx) on MPI's non-blocking collectives, waited for while serving incoming messages and
- * handlers, so a node in a collective never blocks a node still sending to it.
+ * handlers, so a node in a collective never blocks a node still sending to it (SMPI, with
+ * nothing to serve, uses the blocking ones: see nx_can_block).
  * work[] is never touched: MPI reduces in place. */
 #include <stdlib.h>
 
-#include "nx_internal.h"
+#include "nx_engine.h"
 
 static void reduce_in_place(void* x, long n, MPI_Datatype type, MPI_Op op, const char* name) {
   NX_ENSURE_STARTED();
@@ -12,6 +13,10 @@ static void reduce_in_place(void* x, long n, MPI_Datatype type, MPI_Op op, const
     nx_fatal("%s: negative element count %ld", name, n);
   if (n == 0)
     return;
+  if (nx_can_block()) {
+    MPI_Allreduce(MPI_IN_PLACE, x, (int)n, type, op, nx_comm);
+    return;
+  }
   MPI_Request req;
   MPI_Iallreduce(MPI_IN_PLACE, x, (int)n, type, op, nx_comm, &req);
   nx_wait_request(&req);
@@ -21,6 +26,10 @@ extern "C" {
 
 void gsync(void) {
   NX_ENSURE_STARTED();
+  if (nx_can_block()) {
+    MPI_Barrier(nx_comm);
+    return;
+  }
   MPI_Request req;
   MPI_Ibarrier(nx_comm, &req);
   nx_wait_request(&req);
@@ -59,9 +68,13 @@ void gcolx(const void* x, const long xlens[], void* y) {
     displs[i] = (int)offset;
     offset += xlens[i];
   }
-  MPI_Request req;
-  MPI_Iallgatherv(x, counts[nx_me], MPI_BYTE, y, counts, displs, MPI_BYTE, nx_comm, &req);
-  nx_wait_request(&req);
+  if (nx_can_block()) {
+    MPI_Allgatherv(x, counts[nx_me], MPI_BYTE, y, counts, displs, MPI_BYTE, nx_comm);
+  } else {
+    MPI_Request req;
+    MPI_Iallgatherv(x, counts[nx_me], MPI_BYTE, y, counts, displs, MPI_BYTE, nx_comm, &req);
+    nx_wait_request(&req);
+  }
   free(counts);
 }
 

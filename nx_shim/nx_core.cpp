@@ -28,8 +28,12 @@ void nx_fatal(const char* fmt, ...) {
   fprintf(stderr, "nx: node %ld: %s\n", nx_me, text);
   fflush(stderr);
   fflush(stdout);
+#ifdef NX_SMPI
+  exit(1); /* SMPI's MPI_Abort ends the simulation with status 0; exit ends it with 1 */
+#else
   MPI_Abort(MPI_COMM_WORLD, 1);
   exit(1);
+#endif
 }
 
 /* ---- start and end ---- */

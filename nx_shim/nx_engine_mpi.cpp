@@ -299,6 +299,8 @@ static void wait_step(void) {
   poll_once();
 }
 
+int nx_can_block(void) { return 0; }
+
 void nx_wait_request(MPI_Request* req) {
   for (;;) {
     run_deferred_handlers();

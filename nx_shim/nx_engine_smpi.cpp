@@ -213,6 +213,8 @@ static int wait_for(MPI_Request* req, MPI_Status* st) {
   }
 }
 
+int nx_can_block(void) { return g_handler_count == 0 && g_deferred_count == 0; }
+
 void nx_wait_request(MPI_Request* req) {
   MPI_Status st;
   wait_for(req, &st);

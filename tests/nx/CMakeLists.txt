@@ -1,7 +1,7 @@
-# tests/nx: the NX shim under mpirun (2, 3, 4 ranks) and under smpirun on the simulated Delta.
-# The programs are built in both builds (the SMPI build adds this folder from nx_shim/); the
-# tests are registered by the default build only.
-foreach(prog nx_smoke nx_conformance)
+# tests/nx: the NX shim under mpirun (1 to 4 ranks) and under smpirun on the simulated Delta
+# (16 and 512 nodes). The programs are built in both builds (the SMPI build adds this folder
+# from nx_shim/); the tests are registered by the default build only.
+foreach(prog nx_smoke nx_conformance nx_globals nx_bad_use)
   add_executable(${prog}${DELTA_SUFFIX} ${prog}.c)
   target_link_libraries(${prog}${DELTA_SUFFIX} nx)
 endforeach()
@@ -9,12 +9,93 @@ if(DELTA_SMPI)
   return()
 endif()
 
-foreach(np 2 3 4)
-  delta_add_mpi_test(NAME nx.smoke.np${np} NP ${np} TIMEOUT 60 COMMAND $<TARGET_FILE:nx_smoke>)
+set(NX_EXPECT_FAILURE ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
+
+# ---- real MPI: every call and its semantics on 1, 2, 3 and 4 ranks
+foreach(np 1 2 3 4)
   delta_add_mpi_test(NAME nx.conformance.np${np} NP ${np} TIMEOUT 120
                      COMMAND $<TARGET_FILE:nx_conformance>)
   set_tests_properties(nx.conformance.np${np} PROPERTIES
                        PASS_REGULAR_EXPRESSION "nx_conformance: ${np} nodes, MPI, 0 failures")
 endforeach()
-# one node: a job of one is a valid NX machine too
-delta_add_mpi_test(NAME nx.conformance.np1 NP 1 TIMEOUT 60 COMMAND $<TARGET_FILE:nx_conformance>)
+foreach(np 2 3)
+  delta_add_mpi_test(NAME nx.smoke.np${np} NP ${np} TIMEOUT 60 COMMAND $<TARGET_FILE:nx_smoke>)
+endforeach()
+# types above a (pretended) small MPI_TAG_UB take the header path
+delta_add_mpi_test(NAME nx.big_types.tag_limit NP 3 TIMEOUT 60
+                   COMMAND -x NX_TAG_LIMIT=300 $<TARGET_FILE:nx_conformance>)
+set_tests_properties(nx.big_types.tag_limit PROPERTIES
+                     PASS_REGULAR_EXPRESSION "nx_conformance: 3 nodes, MPI, 0 failures")
+delta_add_mpi_test(NAME nx.globals.np2 NP 2 TIMEOUT 60 COMMAND $<TARGET_FILE:nx_globals>)
+# a node returns from main while the others still send to it: everyone ends, status 0
+delta_add_mpi_test(NAME nx.exit.early_return NP 3 TIMEOUT 60
+                   COMMAND $<TARGET_FILE:nx_bad_use> early)
+
+# ---- bad use: non-zero exit and a message, never a hang
+function(nx_expect_failure name np timeout regex)
+  add_test(NAME ${name}
+           COMMAND ${NX_EXPECT_FAILURE} "${regex}" ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS}
+                   -np ${np} ${ARGN})
+  set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "mpi;bad_use" PROCESSORS 2)
+endfunction()
+set(bad $<TARGET_FILE:nx_bad_use>)
+nx_expect_failure(nx.bad.eqmsglong 3 60
+  "node 1: EQMSGLONG: message of type 77 from node 0 is 8 bytes, longer than the receive buffer of 4 bytes"
+  ${bad} eqmsglong)
+nx_expect_failure(nx.bad.mesh_syntax 2 60 "--mesh '4by4': expected ROWSxCOLUMNS" ${bad} mesh --mesh 4by4)
+nx_expect_failure(nx.bad.mesh_misfit 4 60 "--mesh 3x2 has 6 nodes but the job has 4"
+  ${bad} mesh --mesh 3x2)
+nx_expect_failure(nx.bad.mesh_missing 2 60 "--mesh needs a value" ${bad} mesh --mesh)
+nx_expect_failure(nx.bad.ids 2 60 "out of message ids: 4096 are outstanding" ${bad} ids)
+nx_expect_failure(nx.bad.node 2 60 "csend: no node 5 \\(numnodes is 2\\)" ${bad} badnode)
+nx_expect_failure(nx.bad.exit_status 3 30 "node 1: exit\\(3\\); ending the job" ${bad} exit)
+# a rank killed mid-run ends the whole job, non-zero, within 30 s
+nx_expect_failure(nx.bad.rank_dies 3 30 "signal 9|Killed|exited on signal" ${bad} die)
+add_test(NAME nx.mesh.good COMMAND ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS} -np 4 ${bad} mesh --mesh 1x4)
+set_tests_properties(nx.mesh.good PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "mesh 1x4" PROCESSORS 2)
+
+# ---- the simulated Delta (SMPI twins from the sub-build)
+if(DELTA_HAVE_SMPI)
+  set(smpi_bin ${DELTA_SMPI_BIN_DIR}/tests/nx)
+  foreach(np 16 512)
+    if(np EQUAL 512)
+      set(mesh 16x32)
+    else()
+      set(mesh 4x4)
+    endif()
+    delta_add_smpi_test(NAME nx.smpi.conformance.np${np} NP ${np} TIMEOUT 300
+                        PLATFORM ${DELTA_PLATFORM_DIR}/delta_${mesh}.xml
+                        COMMAND ${smpi_bin}/nx_conformance_smpi)
+    set_tests_properties(nx.smpi.conformance.np${np} PROPERTIES
+                         PASS_REGULAR_EXPRESSION "nx_conformance: ${np} nodes, SMPI, 0 failures")
+  endforeach()
+  # 512 simulated nodes cost host time: the many-message patterns run at 16 nodes only
+  set_tests_properties(nx.smpi.conformance.np512 PROPERTIES
+                       ENVIRONMENT "NX_CONF_SKIP=async,order,all_to_all")
+  delta_add_smpi_test(NAME nx.smpi.globals.np16 NP 16 TIMEOUT 120
+                      PLATFORM ${DELTA_PLATFORM_DIR}/delta_4x4.xml
+                      COMMAND ${smpi_bin}/nx_globals_smpi)
+  set_tests_properties(nx.smpi.globals.np16 PROPERTIES
+                       PASS_REGULAR_EXPRESSION "nx_globals: 16 nodes, 0 with mixed globals")
+  # the simulated machine is what docs/SIMULATED_DELTA.md says: alpha + beta L within 5%,
+  # neighbours and far corners, and contention on a shared link
+  foreach(mesh 4x4 16x32)
+    string(REPLACE "x" ";" rc ${mesh})
+    list(GET rc 0 r)
+    list(GET rc 1 c)
+    math(EXPR np "${r} * ${c}")
+    delta_add_smpi_test(NAME nx.smpi.model.${mesh} NP ${np} TIMEOUT 300
+                        PLATFORM ${DELTA_PLATFORM_DIR}/delta_${mesh}.xml
+                        COMMAND ${DELTA_SMPI_BIN_DIR}/nx_shim/nx_pingpong_smpi --check --contention)
+    set_tests_properties(nx.smpi.model.${mesh} PROPERTIES PASS_REGULAR_EXPRESSION "model check: passed")
+  endforeach()
+  # bad use under SMPI ends the simulation with a non-zero status and the message
+  add_test(NAME nx.smpi.bad.eqmsglong
+           COMMAND ${NX_EXPECT_FAILURE} "EQMSGLONG: message of type 77 from node 0"
+                   ${DELTA_SMPIRUN_DELTA} -np 4 ${smpi_bin}/nx_bad_use_smpi eqmsglong)
+  add_test(NAME nx.smpi.bad.mesh_misfit
+           COMMAND ${NX_EXPECT_FAILURE} "--mesh 3x3 has 9 nodes but the job has 8"
+                   ${DELTA_SMPIRUN_DELTA} -np 8 ${smpi_bin}/nx_bad_use_smpi mesh --mesh 3x3)
+  set_tests_properties(nx.smpi.bad.eqmsglong nx.smpi.bad.mesh_misfit PROPERTIES TIMEOUT 60
+                       LABELS "smpi;bad_use")
+endif()

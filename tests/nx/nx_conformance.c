@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "logical_mesh.h"
 #include "nx.h"
@@ -390,17 +391,18 @@ static void check_underscore_forms(void) {
   CHECK(_msgwait(r) == -1 && errno == EQMSGLONG, "_irecv/_msgwait EQMSGLONG");
   if (!simulated)
     CHECK(_crecv(901, again, sizeof again) == (long)sizeof again, "message lost after _irecv");
-  /* running out of ids: _irecv returns -1 with EQNOMID; all ids come back afterwards */
+  /* running out of ids: _irecv returns -1 with EQNOMID; all ids come back afterwards.
+   * (One node only under SMPI, whose receive cancellation is costly in host time.) */
   static long ids[NX_MAX_MSGIDS + 1];
   long taken = 0;
   errno = 0;
-  for (; taken <= NX_MAX_MSGIDS; taken++) {
+  for (; (!simulated || me == 0) && taken <= NX_MAX_MSGIDS; taken++) {
     ids[taken] = _irecv(902, &small, sizeof small);
     if (ids[taken] < 0)
       break;
   }
-  CHECK(taken > 0 && taken <= NX_MAX_MSGIDS && errno == EQNOMID, "ids: took %ld, errno %d",
-        taken, errno);
+  if (!simulated || me == 0)
+    CHECK(taken == NX_MAX_MSGIDS && errno == EQNOMID, "ids: took %ld, errno %d", taken, errno);
   for (long i = 0; i < taken; i++)
     msgcancel(ids[i]);
   long fresh = _irecv(902, &small, sizeof small);
@@ -515,27 +517,66 @@ static void check_mesh(void) {
   CHECK(token == me, "x ring came back with %ld", token);
 }
 
+/* NX_CONF_TRACE=1: node 0 prints when each check starts (host seconds), to find slow ones */
+static void trace(const char* what) {
+  static const char* enabled = 0;
+  static int looked = 0;
+  if (!looked) {
+    enabled = getenv("NX_CONF_TRACE");
+    looked = 1;
+  }
+  if (enabled && (me == 0 || enabled[0] == 'a')) {
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    printf("nx_conformance: node %ld: %s at dclock %.6f, host clock %.3f\n", me, what, dclock(),
+           ts.tv_sec + ts.tv_nsec * 1e-9);
+    fflush(stdout);
+  }
+}
+/* NX_CONF_SKIP=word,word: leave out the checks whose names contain a word (to find slow ones) */
+static int skipped(const char* what) {
+  const char* skip = getenv("NX_CONF_SKIP");
+  char name[64], word[64];
+  size_t n = strcspn(what, "(");
+  if (!skip || n >= sizeof name)
+    return 0;
+  memcpy(name, what, n);
+  name[n] = 0;
+  while (*skip) {
+    size_t w = strcspn(skip, ",");
+    if (w > 0 && w < sizeof word) {
+      memcpy(word, skip, w);
+      word[w] = 0;
+      if (strstr(name, word))
+        return 1;
+    }
+    skip += w + (skip[w] == ',');
+  }
+  return 0;
+}
+#define RUN(check) (skipped(#check) ? (void)0 : (trace(#check), check))
+
 int main(int argc, char** argv) {
   me = mynode(); /* no init: this starts MPI */
   nodes = numnodes();
   int big_only = argc > 1 && strcmp(argv[1], "--big-types-only") == 0;
   if (!big_only) {
-    check_identity_and_time();
-    check_self_send();
-    check_broadcast();
-    check_send_before_receive(nodes <= 16 ? 4L << 20 : 1L << 20);
-    check_all_to_all_before_receive(nodes <= 8 ? 1L << 20 : 1024);
-    check_order();
-    check_force_types();
+    RUN(check_identity_and_time());
+    RUN(check_self_send());
+    RUN(check_broadcast());
+    RUN(check_send_before_receive(nodes <= 16 ? 4L << 20 : 1L << 20));
+    RUN(check_all_to_all_before_receive(nodes <= 8 ? 1L << 20 : 1024));
+    RUN(check_order());
+    RUN(check_force_types());
   }
-  check_big_types();
+  RUN(check_big_types());
   if (!big_only) {
-    check_async();
-    check_crecvx_msginfo();
-    check_handlers();
-    check_underscore_forms();
-    check_reductions();
-    check_mesh();
+    RUN(check_async());
+    RUN(check_crecvx_msginfo());
+    RUN(check_handlers());
+    RUN(check_underscore_forms());
+    RUN(check_reductions());
+    RUN(check_mesh());
   }
   long failures[1] = {g_failures}, work[1];
   gisum(failures, 1, work);
