@@ -6,6 +6,8 @@ else()
 endif()
 add_library(nx STATIC nx_core.cpp ${NX_ENGINE} nx_collective.cpp logical_mesh.cpp nx_sim.cpp)
 target_include_directories(nx PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# C-like C++: no exceptions or RTTI, so C programs link it without the C++ runtime
+target_compile_options(nx PRIVATE -fno-exceptions -fno-rtti)
 if(DELTA_SMPI)
   # smpicc/smpicxx wrap compile and link; the shim needs to know it runs simulated.
   target_compile_definitions(nx PRIVATE NX_SMPI=1)

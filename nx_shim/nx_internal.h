@@ -2,6 +2,13 @@
 #ifndef NX_SHIM_NX_INTERNAL_H
 #define NX_SHIM_NX_INTERNAL_H
 
+/* the MPI C API only: no C++ bindings, so C programs link the library without them */
+#ifndef OMPI_SKIP_MPICXX
+#define OMPI_SKIP_MPICXX 1
+#endif
+#ifndef MPICH_SKIP_MPICXX
+#define MPICH_SKIP_MPICXX 1
+#endif
 #include <mpi.h>
 
 #include "nx.h"
