@@ -35,6 +35,10 @@ if(TARGET delta_render_core)
   target_link_libraries(delta_sortlast_core PUBLIC delta_compose delta_render_core nx spd)
   add_executable(delta_sortlast${DELTA_SUFFIX} ${DELTA_COMPOSE_DIR}/sortlast_main.cpp)
   target_link_libraries(delta_sortlast${DELTA_SUFFIX} PRIVATE delta_sortlast_core)
+  # delta_render (render.cmake's main.cpp) runs the same driver given a sort-last option
+  if(TARGET delta_render${DELTA_SUFFIX})
+    target_link_libraries(delta_render${DELTA_SUFFIX} PRIVATE delta_sortlast_core)
+  endif()
 endif()
 
 if(DELTA_SMPI AND NOT DELTA_BUILD_TESTS)

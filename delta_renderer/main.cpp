@@ -3,8 +3,10 @@
  * Per frame: frame_setup (step 0), zbuf_clear (step 9), render_triangles (steps 1-7), timed with
  * NX's dclock(); the counters and Table 3's statistics are printed per frame; the picture is
  * written to PNG if asked. Rendering rate = triangles x frames / the sum of the render times
- * (setup, clear and output not counted, as in the paper). On N > 1 nodes this program needs the
- * composition schemes (issue 5); until they extend it, it refuses to run on more than one. */
+ * (setup, clear and output not counted, as in the paper). Given any sort-last option (--scheme,
+ * --mesh, --distribute, --report, --check, ...) it runs the N-node renderer instead
+ * (sortlast.h: distribution, composition, gather); without one it refuses to run on more than
+ * one node. */
 #include <errno.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -15,6 +17,7 @@
 #include "options.h"
 #include "render.h"
 #include "scene_load.h"
+#include "sortlast.h"
 #include "view_json.h"
 
 /* The directory an output file goes to must exist and be writable: checked before any rendering
@@ -51,12 +54,20 @@ static void print_frame(const FrameSetup* setup, const RenderStats* s, double re
 int main(int argc, char** argv) {
   char err[1024];
   RenderOptions opts;
-  int r = options_parse(argc, argv, &opts, NULL, NULL, err, sizeof err);
-  if (r == 1) return 0;
+  SortlastOptions so;
+  sortlast_options_default(&so);
+  int r = options_parse(argc, argv, &opts, sortlast_option_hook, &so, err, sizeof err);
+  if (r == 1) {
+    sortlast_usage(stdout);
+    return 0;
+  }
   if (r < 0) {
     fprintf(stderr, "delta_render: %s\n", err);
     return 2;
   }
+  /* any sort-last option (--scheme, --mesh, ...): the N-node renderer of §3-§5 (sortlast.h),
+   * in which node 0 alone reads the scene */
+  if (so.any_given) return sortlast_run(&opts, &so, "delta_render");
   Scene scene;
   scene_init(&scene);
   if (scene_load(opts.scene, opts.size_factor, &scene, err, sizeof err) != 0) {
@@ -100,8 +111,8 @@ int main(int argc, char** argv) {
    * without an MPI job around it */
   if (numnodes() > 1) {
     if (mynode() == 0) {
-      fprintf(stderr, "delta_render: running on %ld nodes, but this program renders on one node only;"
-                      " delta_sortlast renders on N\n", numnodes());
+      fprintf(stderr, "delta_render: running on %ld nodes, but this program renders on one node only"
+                      " unless a sort-last option (--scheme, --mesh, --distribute, ...) is given\n", numnodes());
       fflush(stderr);
     }
     gsync(); /* the message is out before any node ends the job */

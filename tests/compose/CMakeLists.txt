@@ -65,6 +65,11 @@ if(TARGET delta_sortlast)
                          COMMAND ${SORTLAST} --scene ${scene} --scheme ${scheme} --check --res 64 --frame 20 --quiet)
     endforeach()
   endforeach()
+  # delta_render itself, given a sort-last option, runs the same driver
+  foreach(scheme pp dpfl dpfsl)
+    delta_add_mpi_test(NAME compose.delta_render.check.${scheme} NP 4 TIMEOUT 120
+                       COMMAND $<TARGET_FILE:delta_render> --scene teapot --scheme ${scheme} --check --res 64 --frame 20 --quiet)
+  endforeach()
   # other shapes and distributions
   delta_add_mpi_test(NAME compose.check.dpf.mesh4x1.interleave NP 4 TIMEOUT 120
                      COMMAND ${SORTLAST} --scene teapot --scheme dpf --mesh 4x1 --distribute interleave --check --res 64 --frame 10 --quiet)
