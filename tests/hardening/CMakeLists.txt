@@ -90,10 +90,10 @@ hard_fail(spdgen_size_factor_negative 2 "spdgen: teapot: size factor -3 out of r
           ABSENT ${HARD_TMP}/teapot.tri CMD ${GEN} teapot -s -3 -o ${HARD_TMP}/teapot.tri)
 hard_fail(spdgen_sphere_res 2 "spdgen: --sphere-res 65 out of range 1..64" ABSENT ${HARD_TMP}/lat.tri
           CMD ${GEN} lattice -s 1 --sphere-res 65 -o ${HARD_TMP}/lat.tri)
-hard_fail(spdgen_sphere_res_negative 2 "spdgen: --sphere-res -1 out of range 1..64" ABSENT ${HARD_TMP}/lat.tri
-          CMD ${GEN} lattice -s 1 --sphere-res -1 -o ${HARD_TMP}/lat.tri)
-hard_fail(spdgen_cone_res_zero 2 "spdgen: --cone-res 0 out of range 1..64" ABSENT ${HARD_TMP}/lat.tri
-          CMD ${GEN} lattice -s 1 --cone-res 0 -o ${HARD_TMP}/lat.tri)
+hard_fail(spdgen_sphere_res_negative 2 "spdgen: --sphere-res -1 out of range 1..64" ABSENT ${HARD_TMP}/lat_neg.tri
+          CMD ${GEN} lattice -s 1 --sphere-res -1 -o ${HARD_TMP}/lat_neg.tri)
+hard_fail(spdgen_cone_res_zero 2 "spdgen: --cone-res 0 out of range 1..64" ABSENT ${HARD_TMP}/lat_cone.tri
+          CMD ${GEN} lattice -s 1 --cone-res 0 -o ${HARD_TMP}/lat_cone.tri)
 hard_fail(spdgen_nff_no_dir 1 "spdgen: .*/no_dir/t.nff.tmp.[0-9]+: cannot create: No such file or directory"
           ABSENT ${HARD_TMP}/no_dir/t.nff CMD ${GEN} tetra -s 2 -f nff -o ${HARD_TMP}/no_dir/t.nff)
 file(MAKE_DIRECTORY ${HARD_TMP}/a_directory)

@@ -14,9 +14,12 @@ spd_add_test(counts)
 spd_add_test(reference ${SPD_TEST_DATA})
 spd_add_test(winding)
 spd_add_test(mountain)
-file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp)
-spd_add_test(roundtrip ${CMAKE_CURRENT_BINARY_DIR}/tmp)
-spd_add_test(badinput ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+# Each program its own folder: badinput counts the temporaries left in its folder, and the
+# tests run in parallel (a shared folder made it fail on the others' temporaries).
+file(MAKE_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}/tmp ${CMAKE_CURRENT_BINARY_DIR}/tmp/roundtrip
+     ${CMAKE_CURRENT_BINARY_DIR}/tmp/badinput)
+spd_add_test(roundtrip ${CMAKE_CURRENT_BINARY_DIR}/tmp/roundtrip)
+spd_add_test(badinput ${CMAKE_CURRENT_BINARY_DIR}/tmp/badinput)
 
 # The benchmark runs (small sizes); it prints figures and never fails on speed.
 if(TARGET spd_bench)
