@@ -97,20 +97,24 @@ static void real_table(int rounds) {
   MPI_Comm_free(&raw);
 }
 
-/* time of one message a -> b, optionally with c -> d sent at the same moment */
+/* simulated time of one message a -> b, optionally with c -> d sent at the same moment: the
+ * senders start together at an agreed instant T of the (global) simulated clock */
 static double one_message(long a, long b, long c, long d, long bytes) {
   long me = mynode();
   gsync();
-  double t0 = dclock();
+  double start[1] = {dclock()}, w[1];
+  gdhigh(start, 1, w);
+  double t_start = start[0] + 0.1; /* every receive is posted by then */
   double t = 0;
   if (me == a || me == c) {
+    nx_charge_seconds(t_start - dclock());
     csend(PING, g_buffer, bytes, me == a ? b : d, 0);
   }
   if (me == b || me == d) {
     crecv(PING, g_buffer, bytes);
-    t = dclock() - t0;
+    t = dclock() - t_start;
   }
-  double tt[1] = {me == b ? t : 0.0}, w[1];
+  double tt[1] = {me == b ? t : 0.0};
   gdhigh(tt, 1, w);
   return tt[0];
 }
@@ -155,9 +159,10 @@ static int simulated_table(int check, int contention) {
     /* 0 -> 1 and 2 -> 3 share no link */
     double apart = one_message(0, 1, 2, 3, bytes);
     if (me == 0) {
-      printf("Contention, %ld bytes: 0->2 alone %.2f us; with 1->3 on the same link %.2f us; "
-             "0->1 with 2->3 (no shared link) %.2f us\n",
-             bytes, alone * 1e6, shared * 1e6, apart * 1e6);
+      printf("Contention, %ld bytes: 0->2 alone %.2f us (model %.2f); with 1->3 on the same "
+             "link %.2f us; 0->1 with 2->3 (no shared link) %.2f us\n",
+             bytes, alone * 1e6, (ALPHA_S + BETA_S_PER_B * (double)bytes) * 1e6, shared * 1e6,
+             apart * 1e6);
     }
     if (!(shared > alone * 1.01))
       bad = 1;

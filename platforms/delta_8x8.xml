@@ -5,6 +5,7 @@
   <config>
     <prop id="network/crosstraffic" value="0"/>
     <prop id="smpi/bw-factor" value="0:1"/>
+    <prop id="smpi/coll-selector" value="mpich"/>
     <prop id="smpi/host-speed" value="1Gf"/>
     <prop id="smpi/iprobe" value="1e-8"/>
     <prop id="smpi/lat-factor" value="0:1"/>

@@ -67,6 +67,9 @@ def common_config():
         "smpi/iprobe": "1e-8",
         "smpi/test": "1e-8",
         "smpi/host-speed": "1Gf",
+        # logarithmic collectives (gsync, the g* reductions), as NX's were; SMPI's default
+        # picks linear ones whose root pays 511 send overheads on 512 nodes
+        "smpi/coll-selector": "mpich",
     }
 
 
