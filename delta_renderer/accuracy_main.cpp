@@ -7,7 +7,8 @@
  * render, then each trade alone (the reference with one knob at its cheaper value), the fast
  * pipeline with its defaults, and the tessellation levels; per row the CPU time of a frame and
  * the picture's error against the reference: differing pixels (%), max and mean channel error,
- * PSNR. A table on stdout, every row as CSV (--csv), and per trade the mean over scenes and frames
+ * PSNR; and the fast pipeline with the scene's first light against all its lights (rate relative
+ * to all lights, error against the all-lights picture). A table on stdout, every row as CSV (--csv), and per trade the mean over scenes and frames
  * as a gnuplot data file, script and PNG (--plot PREFIX; gnuplot is run when found).
  * Extremes mode (--extremes): the z-fighting probe (accuracy_extremes.h) at each extreme, the
  * share of pixels with a wrong visible surface for the fast pipeline's trades and for the remedy.
@@ -227,7 +228,7 @@ static int run_scene(Run* run, const char* name, const int* frames, int num_fram
     accuracy_config_fast(&cf);
     ms = time_accuracy(run, &setup, &cf, &scene, &buf, img);
     e = compare_rgb(ref, img, pixels);
-    record(run, name, frames[f], "all trades", "fast's, this renderer", ms, ref_ms, &e);
+    record(run, name, frames[f], "all trades", "fast's (this renderer)", ms, ref_ms, &e);
 
     cf = reference;
     cf.subpixel_discard = 1;
@@ -266,13 +267,29 @@ static int run_scene(Run* run, const char* name, const int* frames, int num_fram
     e = compare_rgb(ref, img, pixels);
     record(run, name, frames[f], "lighting", "Gouraud (def)", ms, ref_ms, &e);
 
+    /* --lights: the paper's one light against all of the scene's, in the fast pipeline */
+    if (scene.num_lights > 1) {
+      RenderSettings all_lights = settings;
+      all_lights.lights = RENDER_LIGHTS_ALL;
+      FrameSetup all_setup;
+      if (frame_setup(&scene, frames[f], NUM_FRAMES, &all_lights, &all_setup, err, sizeof err)) {
+        fprintf(stderr, "delta_accuracy: %s\n", err);
+        return -1;
+      }
+      const double all_ms = time_fast(run, &all_setup, &scene, &zbuf, tess_ref);
+      ms = time_fast(run, &setup, &scene, &zbuf, img);
+      e = compare_rgb(tess_ref, img, pixels);
+      record(run, name, frames[f], "lights", "first (def) vs all", ms, all_ms, &e);
+    }
+
     if (num_tess > 0) {
       const Scene* finest = &tess_scene[num_tess - 1];
       const double tess_ref_ms = time_accuracy(run, &setup, &reference, finest, &buf, tess_ref);
       for (int t = 0; t < num_tess - 1; t++) {
         ms = time_accuracy(run, &setup, &reference, &tess_scene[t], &buf, img);
         e = compare_rgb(tess_ref, img, pixels);
-        record(run, name, frames[f], "tessellation", tess[t].setting, ms, tess_ref_ms, &e);
+        record(run, name, frames[f], strcmp(name, "teapot") ? "tess spheres" : "tess patches", tess[t].setting, ms,
+               tess_ref_ms, &e);
       }
     }
     fflush(stdout);
@@ -307,8 +324,9 @@ static int close_rename(FILE* f, const char* tmp, const char* path) {
 /* Per trade a gnuplot data block (mean over scenes and frames per setting), a script and, when
  * gnuplot is there, the PNG: rate relative to the reference against differing pixels. */
 static int write_plot(const Run* run, const char* prefix) {
-  const char* trades[] = {"fast", "all trades", "subpixel", "snap", "depth", "transform", "lighting", "tessellation"};
-  const int num_trades = 8;
+  const char* trades[] = {"fast", "all trades", "subpixel", "snap", "depth", "transform", "lighting", "tess spheres",
+                          "tess patches", "lights"};
+  const int num_trades = 10;
   char path[512], tmp[600];
   snprintf(path, sizeof path, "%s.dat", prefix);
   FILE* f = open_temp(path, tmp, sizeof tmp);
@@ -335,7 +353,7 @@ static int write_plot(const Run* run, const char* prefix) {
   fprintf(f, "set title 'speed against accuracy: mean over scenes and frames, %d x %d'\n", run->res, run->res);
   fprintf(f, "set xlabel 'rendering rate relative to the accurate reference (x)'\n");
   fprintf(f, "set ylabel 'differing pixels against the reference (%%), 0 drawn at 0.001'\n");
-  fprintf(f, "set logscale y\nset yrange [0.0005:100]\nset key outside right\n");
+  fprintf(f, "set logscale xy\nset yrange [0.0005:100]\nset key outside right\n");
   fprintf(f, "names = \"");
   for (int t = 0; t < num_trades; t++) {
     char name[32];

@@ -312,6 +312,7 @@ static void render_one(AccContext* ctx, const Triangle* tri, int64_t id) {
     }
     if (!cf->per_pixel_lighting) light_point(setup, unit, p[k], tri->rgb, vx->rgb);
   }
+  st->lit += !cf->per_pixel_lighting; /* per pixel: counted below, when a fragment is lit */
   /* wholly outside one plane of the view volume: rejected */
   unsigned out_all = 63u, out_any = 0u;
   for (int k = 0; k < 3; k++) {
@@ -421,10 +422,12 @@ static void render_one(AccContext* ctx, const Triangle* tri, int64_t id) {
   }
   const int64_t before = st->fragments;
   for (int q = 0; q < num_pieces; q++) scan(ctx, &pieces[q], unit, tri->rgb, id);
-  if (st->fragments > before)
+  if (st->fragments > before) {
     st->rasterised++;
-  else
+    st->lit += cf->per_pixel_lighting;
+  } else {
     st->no_pixel++;
+  }
 }
 
 static void render_range(const FrameSetup* setup, const AccuracyConfig* config, const Triangle* tris, long count,

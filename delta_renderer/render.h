@@ -132,6 +132,9 @@ struct RenderStats {
   int64_t fragments;          /* pixel centres covered (before the depth test) */
   int64_t fragments_written;  /* fragments that won the depth test when drawn */
   int64_t fragments_emitted;  /* given to a PixelSink */
+  int64_t lit;                /* lighting evaluated (step 3): the triangles that cover a pixel
+                                 centre, and every clipped one (lit before clipping); culled,
+                                 rejected (off screen) and no-pixel triangles are never lit */
   double area_sum;            /* screen area in pixels of the triangles reaching scan conversion */
   int64_t area_count;         /* how many triangles area_sum adds up */
 };

@@ -112,6 +112,7 @@ static void render_clipped(const FrameSetup* setup, const WindowMap* map, const 
   ClipVertex in[3], poly[CLIP_MAX_VERTICES];
   float rgb[3][3];
   light_triangle(setup, normal, tri->v[0], tri->v[1], tri->v[2], tri->rgb, rgb);
+  s->lit++;
   for (int k = 0; k < 3; k++) {
     in[k].x = clip_xyzw[k][0];
     in[k].y = clip_xyzw[k][1];
@@ -231,6 +232,7 @@ static inline __attribute__((always_inline)) void render_loop(const FrameSetup* 
   int64_t n_culled = 0, n_rejected = 0, n_subpixel = 0, n_subpixel_discarded = 0, n_no_pixel = 0;
   int64_t n_rasterised = 0, n_fragments = 0, n_written = 0, n_emitted = 0, area_count = 0;
   int64_t area_fixed = 0; /* sum of area2, exact */
+  int64_t n_lit = 0;
   int32_t front[RENDER_BLOCK], covering[RENDER_BLOCK];
   Candidate cand[RENDER_BLOCK];
 
@@ -339,6 +341,7 @@ static inline __attribute__((always_inline)) void render_loop(const FrameSetup* 
       num_covering += covers;
     }
     n_no_pixel += num_cand - num_covering;
+    n_lit += num_covering;
 
     /* 3: lighting, only for triangles that will produce fragments; 6-7: scan conversion */
     for (int q = 0; q < num_covering; q++) {
@@ -371,6 +374,7 @@ static inline __attribute__((always_inline)) void render_loop(const FrameSetup* 
   s.fragments += n_fragments;
   s.fragments_written += n_written;
   s.fragments_emitted += n_emitted;
+  s.lit += n_lit;
   s.area_sum += (double)area_fixed / (double)SUBPIXEL_AREA2;
   s.area_count += area_count;
   s.trivially_accepted = s.triangles_in - s.culled - s.rejected - s.clipped;

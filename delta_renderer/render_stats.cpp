@@ -23,6 +23,7 @@ void render_stats_add(RenderStats* total, const RenderStats* part) {
   total->fragments += part->fragments;
   total->fragments_written += part->fragments_written;
   total->fragments_emitted += part->fragments_emitted;
+  total->lit += part->lit;
   total->area_sum += part->area_sum;
   total->area_count += part->area_count;
 }

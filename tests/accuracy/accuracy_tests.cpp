@@ -5,6 +5,7 @@
  *   accuracy_tests degenerate     slivers, needles, tiny, degenerate, guard-band and non-finite
  *                                 triangles: no crash, no NaN depth, no write outside the screen
  *                                 or away from the triangle (fast pipeline and accurate renders)
+ *   accuracy_tests counters      the per-frame counters of the fast and accurate renders, per kind
  *   accuracy_tests reference      the accurate flag selects the accurate path, its ZBuffer picture
  *                                 is the AccBuffer reference's, and it stays close to the fast one
  */
@@ -245,6 +246,81 @@ static void test_degenerate(void) {
   scene_free(&scene);
 }
 
+/* ---- the per-frame counters: one triangle of each kind, in the fast and the accurate render ---- */
+static void test_counters(void) {
+  char err[256];
+  const ExtremeCase view = {1e3, 0, 1};
+  Scene scene;
+  scene_init(&scene);
+  FrameSetup fs;
+  if (probe_build(&view, RES, &scene, &fs, err, sizeof err)) exit(1);
+  ZBuffer zbuf;
+  if (zbuf_alloc(&zbuf, RES, RES, err, sizeof err)) exit(1);
+  struct Kind {
+    const char* name;
+    double w[3][3]; /* window x, y and eye depth per vertex */
+    int64_t culled, rejected, accepted, clipped, no_pixel, rasterised, lit;
+  } kinds[] = {
+      {"inside", {{10, 10, 5}, {100, 10, 5}, {10, 100, 5}}, 0, 0, 1, 0, 0, 1, 1},
+      {"back-facing", {{10, 10, 5}, {10, 100, 5}, {100, 10, 5}}, 1, 0, 0, 0, 0, 0, 0},
+      {"off screen, in the guard band", {{200, 10, 5}, {300, 10, 5}, {200, 100, 5}}, 0, 1, 0, 0, 0, 0, 0},
+      {"beyond the guard band", {{400, 10, 5}, {500, 10, 5}, {400, 100, 5}}, 0, 1, 0, 0, 0, 0, 0},
+      {"crossing near", {{10, 10, 0.5}, {100, 10, 5}, {10, 100, 5}}, 0, 0, 0, 1, 0, 1, 1},
+      {"between pixel centres", {{10.1, 10.1, 5}, {10.3, 10.1, 5}, {10.1, 10.3, 5}}, 0, 0, 1, 0, 1, 0, 0},
+  };
+  for (size_t k = 0; k < sizeof kinds / sizeof kinds[0]; k++) {
+    Triangle t;
+    for (int v = 0; v < 3; v++) at_window(kinds[k].w[v][0], kinds[k].w[v][1], kinds[k].w[v][2], t.v[v]);
+    t.rgb[0] = t.rgb[1] = t.rgb[2] = 0.5f;
+    for (int path = 0; path < 2; path++) {
+      FrameSetup s = fs;
+      s.accurate = path;
+      RenderStats st;
+      render_stats_clear(&st);
+      zbuf_clear(&zbuf);
+      render_path(&s)(&s, &t, 1, &zbuf, 0, &st);
+      const Kind* e = &kinds[k];
+      const int64_t no_pixel = e->no_pixel;
+      CHECK(st.triangles_in == 1 && st.culled == e->culled && st.rejected == e->rejected &&
+                st.trivially_accepted == e->accepted && st.clipped == e->clipped && st.no_pixel == no_pixel &&
+                st.rasterised == e->rasterised && st.lit == e->lit,
+            "%s (%s): in %lld culled %lld rejected %lld accepted %lld clipped %lld no-pixel %lld rasterised %lld "
+            "lit %lld; expected culled %lld rejected %lld accepted %lld clipped %lld no-pixel %lld rasterised %lld "
+            "lit %lld",
+            e->name, path ? "accurate" : "fast", (long long)st.triangles_in, (long long)st.culled,
+            (long long)st.rejected, (long long)st.trivially_accepted, (long long)st.clipped, (long long)st.no_pixel,
+            (long long)st.rasterised, (long long)st.lit, (long long)e->culled, (long long)e->rejected,
+            (long long)e->accepted, (long long)e->clipped, (long long)no_pixel, (long long)e->rasterised,
+            (long long)e->lit);
+    }
+  }
+  /* a whole scene: every triangle is counted once, and only those drawn (or clipped) are lit */
+  if (spd_generate("lattice", 4, NULL, &scene, err, sizeof err)) exit(1);
+  RenderSettings settings;
+  render_settings_default(&settings);
+  settings.width = settings.height = RES;
+  for (int frame = 1; frame <= 20; frame += 19) {
+    FrameSetup f;
+    if (frame_setup(&scene, frame, 20, &settings, &f, err, sizeof err)) exit(1);
+    RenderStats st;
+    render_stats_clear(&st);
+    zbuf_clear(&zbuf);
+    render_triangles(&f, scene.tris, (long)scene.num_triangles, &zbuf, 0, &st);
+    printf("lattice frame %d: in %lld culled %lld rejected %lld accepted %lld clipped %lld no-pixel %lld "
+           "rasterised %lld lit %lld\n", frame, (long long)st.triangles_in, (long long)st.culled,
+           (long long)st.rejected, (long long)st.trivially_accepted, (long long)st.clipped, (long long)st.no_pixel,
+           (long long)st.rasterised, (long long)st.lit);
+    CHECK(st.triangles_in == st.culled + st.rejected + st.trivially_accepted + st.clipped,
+          "frame %d: the counters do not add up to the triangles", frame);
+    CHECK(st.lit >= st.rasterised - st.clipped && st.lit <= st.rasterised + st.clipped,
+          "frame %d: lit %lld, rasterised %lld, clipped %lld", frame, (long long)st.lit, (long long)st.rasterised,
+          (long long)st.clipped);
+    CHECK(st.lit < st.triangles_in - st.culled, "frame %d: triangles that draw nothing were lit", frame);
+  }
+  zbuf_free(&zbuf);
+  scene_free(&scene);
+}
+
 /* ---- the accurate flag ---- */
 static void test_reference(void) {
   char err[256];
@@ -303,7 +379,7 @@ static void test_reference(void) {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    fprintf(stderr, "usage: accuracy_tests extreme NAME | detects | degenerate | reference\n");
+    fprintf(stderr, "usage: accuracy_tests extreme NAME | detects | degenerate | counters | reference\n");
     return 2;
   }
   if (!strcmp(argv[1], "extreme") && argc == 3) {
@@ -312,6 +388,8 @@ int main(int argc, char** argv) {
     test_detects();
   } else if (!strcmp(argv[1], "degenerate")) {
     test_degenerate();
+  } else if (!strcmp(argv[1], "counters")) {
+    test_counters();
   } else if (!strcmp(argv[1], "reference")) {
     test_reference();
   } else {
