@@ -498,6 +498,14 @@ int main(int argc, char** argv) {
     frames[2] = 20;
     num_frames = 3;
   }
+  if (plot_prefix) { /* an unwritable place is reported before the long run, not after it */
+    char probe[512], tmp[600];
+    snprintf(probe, sizeof probe, "%s.dat", plot_prefix);
+    FILE* f = open_temp(probe, tmp, sizeof tmp);
+    if (!f) return 1;
+    fclose(f);
+    remove(tmp);
+  }
   char csv_tmp[600];
   if (csv_path) {
     run.csv = open_temp(csv_path, csv_tmp, sizeof csv_tmp);

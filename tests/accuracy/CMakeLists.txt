@@ -15,9 +15,27 @@ foreach(t detects degenerate counters reference)
   add_test(NAME accuracy.${t} COMMAND accuracy_tests ${t})
   set_tests_properties(accuracy.${t} PROPERTIES TIMEOUT 120 LABELS accuracy)
 endforeach()
-# the program: the extremes table, and a bad option
+# the program: the extremes table, bad options and outputs (messages, exit codes, no output
+# left half-written), a one-frame trade table with its CSV and plot data
 add_test(NAME accuracy.cli.extremes COMMAND delta_accuracy --extremes --res 128)
-add_test(NAME accuracy.cli.bad_option COMMAND delta_accuracy --res 10)
 set_tests_properties(accuracy.cli.extremes PROPERTIES TIMEOUT 60 LABELS accuracy
                      PASS_REGULAR_EXPRESSION "1e\\+07 +1e\\+06 +10000 .*%")
-set_tests_properties(accuracy.cli.bad_option PROPERTIES TIMEOUT 60 LABELS accuracy WILL_FAIL TRUE)
+set(ACC_CLI ${PROJECT_SOURCE_DIR}/tests/render/cli_check.cmake)
+set(ACC_TMP ${CMAKE_CURRENT_BINARY_DIR}/tmp)
+set(DA $<TARGET_FILE:delta_accuracy>)
+function(accuracy_cli name mode)
+  cmake_parse_arguments(C "" "REGEX;DIR;FILES" "CMD" ${ARGN})
+  string(REPLACE ";" "|" cmd "${C_CMD}")
+  add_test(NAME accuracy.cli.${name}
+           COMMAND ${CMAKE_COMMAND} -DMODE=${mode} "-DCMD=${cmd}" "-DREGEX=${C_REGEX}" -DDIR=${C_DIR}
+                   "-DFILES=${C_FILES}" -P ${ACC_CLI})
+  set_tests_properties(accuracy.cli.${name} PROPERTIES TIMEOUT 120 LABELS accuracy)
+endfunction()
+accuracy_cli(res_low fail REGEX "--res: '10' is not an integer in 64..2048" CMD ${DA} --res 10)
+accuracy_cli(unknown_option fail REGEX "unknown option '--bogus'" CMD ${DA} --bogus)
+accuracy_cli(scene_bad fail REGEX "--scene: 'cube' is not one of the SPD scenes" CMD ${DA} --scene cube)
+accuracy_cli(frame_bad fail REGEX "--frame: '21' is not an integer in 1..20" CMD ${DA} --frame 21)
+accuracy_cli(csv_unwritable fail REGEX "cannot create '.*no/such/dir/t.csv.tmp" CMD ${DA} --scene tetra --frame 1 --csv ${ACC_TMP}/no/such/dir/t.csv)
+accuracy_cli(plot_unwritable fail REGEX "cannot create '.*no/such/dir/p.dat.tmp" CMD ${DA} --scene tetra --frame 1 --plot ${ACC_TMP}/no/such/dir/p)
+accuracy_cli(table files DIR ${ACC_TMP}/table FILES "t.csv|p.dat|p.gp"
+             CMD ${DA} --scene teapot --frame 20 --res 64 --csv ${ACC_TMP}/table/t.csv --plot ${ACC_TMP}/table/p)
