@@ -248,6 +248,16 @@ static int write_report(const char* path, const RunSummary* s, const double* fra
   return 0;
 }
 
+/* Every node leaves with status, node 0's messages out first: a node that ends the job early
+ * (the shim turns a non-zero exit into an abort) must not cut node 0's message short.
+ * Collective: every node calls it on the same path. */
+static int leave(int status) {
+  fflush(stdout);
+  fflush(stderr);
+  if (status != 0) gsync();
+  return status;
+}
+
 /* Every node learns whether any node failed. */
 static int any_failed(int failed) {
   long x[1] = {failed}, work[1];
@@ -266,7 +276,7 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
     char why[256];
     if (!mesh_parse_shape(so->mesh, nodes, &mesh, why, sizeof why)) {
       if (me == 0) fprintf(stderr, "%s: --mesh %s: %s\n", program, so->mesh, why);
-      return 2;
+      return leave(2);
     }
   } else {
     mesh = mesh_default_shape(nodes);
@@ -283,7 +293,7 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
   ComposeContext ctx;
   if (compose_init(&ctx, &copt, nodes, me, err, sizeof err) != 0) {
     if (me == 0) fprintf(stderr, "%s: %s\n", program, err);
-    return 2;
+    return leave(2);
   }
   int first = ropts->frame_only ? ropts->frame_only : 1;
   int last = ropts->frame_only ? ropts->frame_only : ropts->frames;
@@ -296,7 +306,7 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
         fprintf(stderr, "%s: --png '%s' has no frame number (%%d) but %d frames are rendered\n", program,
                 ropts->png_pattern, last - first + 1);
       compose_free(&ctx);
-      return 2;
+      return leave(2);
     }
   }
 
@@ -306,7 +316,7 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
   if (distribute_scene(so->distribute, ropts->scene, ropts->size_factor, &local, &dstats, err, sizeof err) != 0) {
     if (me == 0) fprintf(stderr, "%s: %s\n", program, err);
     compose_free(&ctx);
-    return 1;
+    return leave(1);
   }
   /* the whole scene's bounds fit near and far: the same depths on every node */
   {
@@ -324,7 +334,7 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
       if (me == 0) fprintf(stderr, "%s: %s\n", program, err);
       scene_free(&local);
       compose_free(&ctx);
-      return 1;
+      return leave(1);
     }
 
   int failed = 0;
@@ -367,7 +377,7 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
     scene_free(&local);
     scene_free(&full);
     compose_free(&ctx);
-    return 1;
+    return leave(1);
   }
   if (xlens)
     for (int n = 0; n < nodes; n++) xlens[n] = sizeof(NodeFrameRecord);
@@ -547,5 +557,5 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
   scene_free(&full);
   scene_free(&local);
   compose_free(&ctx);
-  return status;
+  return leave(status);
 }

@@ -20,6 +20,8 @@ int main(int argc, char** argv) {
   }
   if (r < 0) {
     if (mynode() == 0) fprintf(stderr, "delta_sortlast: %s\n", err);
+    fflush(stderr);
+    gsync(); /* the message is out before any node ends the job */
     return 2;
   }
   return sortlast_run(&opts, &so, "delta_sortlast");
