@@ -65,7 +65,8 @@ struct RenderSettings {
   /* The accurate reference render (docs/ACCURACY.md): 1 selects the pipeline with every accuracy
    * trade turned off (double-precision transform, setup and depth, no fixed-point snap, subpixel
    * triangles kept, per-pixel lighting), drawn by accuracy_render_triangles (accuracy_render.h).
-   * 0 (the default) is the fast pipeline of render_triangles. */
+   * 0 (the default) is the fast pipeline of render_triangles. subpixel_mode and geometry_only
+   * do not apply to it (it is the reference); cull_backfaces does. */
   int accurate;
 };
 
