@@ -7,6 +7,7 @@
  *                                 or away from the triangle (fast pipeline and accurate renders)
  *   accuracy_tests counters      the per-frame counters of the fast and accurate renders, per kind
  *   accuracy_tests reference      the accurate flag selects the accurate path, its ZBuffer picture
+ *                                 (and PixelSink contract)
  *                                 is the AccBuffer reference's, and it stays close to the fast one
  */
 #include <math.h>
@@ -359,6 +360,28 @@ static void test_reference(void) {
   /* the ZBuffer keeps the double depth rounded to float: only ties it creates may differ */
   printf("accurate ZBuffer against AccBuffer reference: %ld of %d pixels differ\n", differ, 128 * 128);
   CHECK(differ <= 128 * 128 / 1000, "the accurate ZBuffer picture differs from the reference at %ld pixels", differ);
+  /* the PixelSink contract of render_triangles: every write at a remote pixel is emitted, with
+   * its key; the last emitted key of a pixel is the pixel's final key */
+  static uint8_t remote[128 * 128];
+  static pixel_t last[128 * 128];
+  for (int i = 0; i < 128 * 128; i++) {
+    remote[i] = (uint8_t)(i % 3 != 0);
+    last[i] = PIXEL_EMPTY;
+  }
+  struct Last {
+    static void emit(PixelSink* sink, uint32_t index, pixel_t key) { ((pixel_t*)sink->user)[index] = key; }
+  };
+  PixelSink sink = {remote, Last::emit, last};
+  zbuf_clear(&zbuf);
+  RenderStats sst;
+  render_stats_clear(&sst);
+  render_path(&fs)(&fs, scene.tris, (long)scene.num_triangles, &zbuf, &sink, &sst);
+  long sink_wrong = 0;
+  for (int i = 0; i < 128 * 128; i++) sink_wrong += remote[i] ? last[i] != zbuf.pixels[i] : last[i] != PIXEL_EMPTY;
+  printf("accurate with a sink: %lld written, %lld emitted\n", (long long)sst.fragments_written,
+         (long long)sst.fragments_emitted);
+  CHECK(sink_wrong == 0 && sst.fragments_emitted > 0 && sst.fragments_emitted < sst.fragments_written,
+        "accurate render with a PixelSink: %ld pixels whose last emitted key is not their final one", sink_wrong);
   fs.accurate = 0;
   CHECK(render_path(&fs) == render_triangles, "default: render_path is not render_triangles");
   zbuf_clear(&zbuf);
