@@ -7,8 +7,8 @@
  *                                 or away from the triangle (fast pipeline and accurate renders)
  *   accuracy_tests counters      the per-frame counters of the fast and accurate renders, per kind
  *   accuracy_tests reference      the accurate flag selects the accurate path, its ZBuffer picture
- *                                 (and PixelSink contract)
- *                                 is the AccBuffer reference's, and it stays close to the fast one
+ *                                 is the AccBuffer reference's, it keeps the PixelSink contract,
+ *                                 and it stays close to the fast one
  */
 #include <math.h>
 #include <stdio.h>
