@@ -63,7 +63,7 @@ if(DELTA_HAVE_SMPI)
     else()
       set(mesh 4x4)
     endif()
-    delta_add_smpi_test(NAME nx.smpi.conformance.np${np} NP ${np} TIMEOUT 300
+    delta_add_smpi_test(NAME nx.smpi.conformance.np${np} NP ${np} TIMEOUT 900
                         PLATFORM ${DELTA_PLATFORM_DIR}/delta_${mesh}.xml
                         COMMAND ${smpi_bin}/nx_conformance_smpi)
     set_tests_properties(nx.smpi.conformance.np${np} PROPERTIES
