@@ -26,24 +26,27 @@ enum { PING = 11, PONG = 12, GO = 13 };
 
 static char* g_buffer;
 
-/* one-way time, NX calls, between nodes a and b; other nodes idle */
-static double nx_oneway(long a, long b, long bytes, int reps) {
+/* one-way time, NX calls, between node 0 and node b; the others take no part (no collective:
+ * on 512 simulated nodes a collective costs more host time than the whole ping-pong) */
+static double nx_oneway(long b, long bytes, int reps) {
   long me = mynode();
-  gsync();
+  if (me != 0 && me != b)
+    return 0;
+  if (me == b) /* b is ready: its receive is posted before 0 starts the clock */
+    csend(GO, 0, 0, 0, 0);
+  else
+    crecv(GO, 0, 0);
   double t0 = dclock();
   for (int i = 0; i < reps; i++) {
-    if (me == a) {
+    if (me == 0) {
       csend(PING, g_buffer, bytes, b, 0);
       crecv(PONG, g_buffer, bytes);
-    } else if (me == b) {
+    } else {
       crecv(PING, g_buffer, bytes);
-      csend(PONG, g_buffer, bytes, a, 0);
+      csend(PONG, g_buffer, bytes, 0, 0);
     }
   }
-  double t = (dclock() - t0) / (2.0 * reps);
-  double tt[1] = {me == a ? t : 0.0}, w[1];
-  gdhigh(tt, 1, w);
-  return tt[0];
+  return (dclock() - t0) / (2.0 * reps); /* meaningful on node 0 */
 }
 
 static double mpi_oneway(MPI_Comm comm, int a, int b, int bytes, int reps) {
@@ -81,10 +84,10 @@ static void real_table(int rounds) {
     int reps = bytes <= 4096 ? 2000 : bytes <= (64 << 10) ? 400 : 40;
     double best_mpi = 1e30, best_nx = 1e30;
     mpi_oneway(raw, 0, 1, (int)bytes, reps / 10 + 1); /* warm-up */
-    nx_oneway(0, 1, bytes, reps / 10 + 1);
+    nx_oneway(1, bytes, reps / 10 + 1);
     for (int r = 0; r < rounds; r++) { /* interleaved, so drift hits both alike */
       double m = mpi_oneway(raw, 0, 1, (int)bytes, reps);
-      double n = nx_oneway(0, 1, bytes, reps);
+      double n = nx_oneway(1, bytes, reps);
       if (m < best_mpi)
         best_mpi = m;
       if (n < best_nx)
@@ -141,13 +144,13 @@ static int simulated_table(int check, int contention) {
     if (pairs[p].to <= 0)
       continue;
     for (int s = 0; s < 4; s++) {
-      double t = nx_oneway(0, pairs[p].to, sizes[s], 20);
+      double t = nx_oneway(pairs[p].to, sizes[s], 20);
       double model = ALPHA_S + BETA_S_PER_B * (double)sizes[s];
       double err = (t - model) / model;
       if (me == 0)
         printf("%-12s %6ld %10ld %14.2f %14.2f %7.2f%%\n", pairs[p].name, pairs[p].to, sizes[s],
                t * 1e6, model * 1e6, 100 * err);
-      if (err > 0.05 || err < -0.05)
+      if (me == 0 && (err > 0.05 || err < -0.05))
         bad = 1;
     }
   }
@@ -164,7 +167,7 @@ static int simulated_table(int check, int contention) {
              bytes, alone * 1e6, (ALPHA_S + BETA_S_PER_B * (double)bytes) * 1e6, shared * 1e6,
              apart * 1e6);
     }
-    if (!(shared > alone * 1.01))
+    if (me == 0 && !(shared > alone * 1.01))
       bad = 1;
   }
   if (check && me == 0)

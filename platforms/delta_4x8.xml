@@ -4,8 +4,10 @@
 <platform version="4.1">
   <config>
     <prop id="network/crosstraffic" value="0"/>
+    <prop id="smpi/allreduce" value="rdb"/>
+    <prop id="smpi/barrier" value="ompi_recursivedoubling"/>
+    <prop id="smpi/bcast" value="binomial_tree"/>
     <prop id="smpi/bw-factor" value="0:1"/>
-    <prop id="smpi/coll-selector" value="mpich"/>
     <prop id="smpi/host-speed" value="1Gf"/>
     <prop id="smpi/iprobe" value="1e-8"/>
     <prop id="smpi/lat-factor" value="0:1"/>

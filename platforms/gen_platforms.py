@@ -67,9 +67,12 @@ def common_config():
         "smpi/iprobe": "1e-8",
         "smpi/test": "1e-8",
         "smpi/host-speed": "1Gf",
-        # logarithmic collectives (gsync, the g* reductions), as NX's were; SMPI's default
-        # picks linear ones whose root pays 511 send overheads on 512 nodes
-        "smpi/coll-selector": "mpich",
+        # logarithmic gsync and g* reductions, as NX's were; SMPI's defaults are linear (the
+        # root pays 511 send overheads on 512 nodes). Chosen one by one: the mpich selector's
+        # picks cost a minute of host time per run on 512 nodes.
+        "smpi/allreduce": "rdb",
+        "smpi/barrier": "ompi_recursivedoubling",
+        "smpi/bcast": "binomial_tree",
     }
 
 
