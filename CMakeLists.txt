@@ -30,6 +30,8 @@ find_path(GLM_INCLUDE_DIR glm/glm.hpp REQUIRED)
 
 enable_testing()
 include(cmake/delta_testing.cmake)
+# DELTA_SANITIZE=ON: ASan + UBSan on every target (tests/hardening/sanitize_pass.sh).
+include(cmake/sanitizers.cmake)
 
 # The SMPI sub-build (the simulated Delta), configured from the default build when SimGrid is present.
 include(cmake/smpi_subbuild.cmake OPTIONAL)

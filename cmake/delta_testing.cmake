@@ -16,6 +16,10 @@ function(delta_add_mpi_test)
   if(NOT T_TIMEOUT)
     set(T_TIMEOUT 120)
   endif()
+  if(DELTA_SANITIZE)
+    # ASan + UBSan run these programs 2-4x slower; the bound still catches a hang
+    math(EXPR T_TIMEOUT "${T_TIMEOUT} * 3")
+  endif()
   add_test(NAME ${T_NAME}
            COMMAND ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS} -np ${T_NP} ${T_COMMAND})
   set_tests_properties(${T_NAME} PROPERTIES TIMEOUT ${T_TIMEOUT} LABELS "mpi;${T_LABELS}"
