@@ -57,21 +57,22 @@ set_tests_properties(nx.mesh.good PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION 
 # ---- the simulated Delta (SMPI twins from the sub-build)
 if(DELTA_HAVE_SMPI)
   set(smpi_bin ${DELTA_SMPI_BIN_DIR}/tests/nx)
-  foreach(np 16 512)
-    if(np EQUAL 512)
-      set(mesh 16x32)
-    else()
-      set(mesh 4x4)
-    endif()
-    delta_add_smpi_test(NAME nx.smpi.conformance.np${np} NP ${np} TIMEOUT 900
-                        PLATFORM ${DELTA_PLATFORM_DIR}/delta_${mesh}.xml
-                        COMMAND ${smpi_bin}/nx_conformance_smpi)
-    set_tests_properties(nx.smpi.conformance.np${np} PROPERTIES
-                         PASS_REGULAR_EXPRESSION "nx_conformance: ${np} nodes, SMPI, 0 failures")
-  endforeach()
-  # 512 simulated nodes cost host time: the many-message patterns run at 16 nodes only
-  set_tests_properties(nx.smpi.conformance.np512 PROPERTIES
-                       ENVIRONMENT "NX_CONF_SKIP=async,order,all_to_all")
+  delta_add_smpi_test(NAME nx.smpi.conformance.np16 NP 16 TIMEOUT 300
+                      PLATFORM ${DELTA_PLATFORM_DIR}/delta_4x4.xml
+                      COMMAND ${smpi_bin}/nx_conformance_smpi)
+  set_tests_properties(nx.smpi.conformance.np16 PROPERTIES
+                       PASS_REGULAR_EXPRESSION "nx_conformance: 16 nodes, SMPI, 0 failures")
+  # 512 nodes on the 16 x 32 Delta: ring, reduction, sync, and every node's globals its own.
+  # (The full conformance program takes too much host time at 512 nodes: docs/NX.md.)
+  delta_add_smpi_test(NAME nx.smpi.smoke.np512 NP 512 TIMEOUT 300
+                      PLATFORM ${DELTA_PLATFORM_DIR}/delta_16x32.xml
+                      COMMAND ${smpi_bin}/nx_smoke_smpi)
+  set_tests_properties(nx.smpi.smoke.np512 PROPERTIES PASS_REGULAR_EXPRESSION "nx_smoke: 512 nodes ok")
+  delta_add_smpi_test(NAME nx.smpi.globals.np512 NP 512 TIMEOUT 300
+                      PLATFORM ${DELTA_PLATFORM_DIR}/delta_16x32.xml
+                      COMMAND ${smpi_bin}/nx_globals_smpi)
+  set_tests_properties(nx.smpi.globals.np512 PROPERTIES
+                       PASS_REGULAR_EXPRESSION "nx_globals: 512 nodes, 0 with mixed globals")
   delta_add_smpi_test(NAME nx.smpi.globals.np16 NP 16 TIMEOUT 120
                       PLATFORM ${DELTA_PLATFORM_DIR}/delta_4x4.xml
                       COMMAND ${smpi_bin}/nx_globals_smpi)
