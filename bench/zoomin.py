@@ -53,7 +53,11 @@ def mpirun_command(a, n):
     cmd = [a.mpirun]
     if os.geteuid() == 0:
         cmd.append("--allow-run-as-root")
-    cmd += ["--oversubscribe", "--mca", "mpi_yield_when_idle", "1", "--bind-to", "none"]
+    cmd += ["--oversubscribe", "--bind-to", "none"]
+    if n > (os.cpu_count() or 1):
+        # more ranks than cores: Open MPI's busy polling would starve the ranks that work; but
+        # each empty poll then costs a sched_yield (~15 us), so only when oversubscribed
+        cmd += ["--mca", "mpi_yield_when_idle", "1"]
     if a.hostfile:
         cmd += ["--hostfile", a.hostfile]
     return cmd + ["-np", str(n)]
