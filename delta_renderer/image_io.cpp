@@ -6,9 +6,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
+#include "output_file.h"
 #include "render.h"
 
 static uint8_t to_byte(float v) {
@@ -52,24 +52,9 @@ int image_write_png(const char* path, const uint8_t* pixels, int width, int heig
     snprintf(err, errlen, "%s: %d channels asked for; PNG output is RGB (3) or RGBA (4)", path, channels);
     return -1;
   }
-  size_t len = strlen(path);
-  char* tmp = (char*)malloc(len + 16);
-  if (!tmp) {
-    snprintf(err, errlen, "%s: out of memory", path);
-    return -1;
-  }
-  snprintf(tmp, len + 16, "%s.tmp.XXXXXX", path);
-  int fd = mkstemp(tmp);
-  if (fd >= 0) { /* mkstemp makes it 0600; the output gets the usual 0666 less the umask */
-    mode_t mask = umask(0);
-    umask(mask);
-    fchmod(fd, 0666 & ~mask);
-  }
-  if (fd < 0) {
-    snprintf(err, errlen, "%s: cannot create a temporary file beside it: %s", path, strerror(errno));
-    free(tmp);
-    return -1;
-  }
+  char* tmp = NULL;
+  int fd = output_temp_create(path, &tmp, err, errlen);
+  if (fd < 0) return -1;
   FILE* f = fdopen(fd, "wb");
   if (!f) {
     snprintf(err, errlen, "%s: %s", tmp, strerror(errno));

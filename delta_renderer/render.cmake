@@ -7,6 +7,7 @@ add_library(delta_render_core STATIC
   ${CMAKE_CURRENT_LIST_DIR}/clip.cpp
   ${CMAKE_CURRENT_LIST_DIR}/render_stats.cpp
   ${CMAKE_CURRENT_LIST_DIR}/image_io.cpp
+  ${CMAKE_CURRENT_LIST_DIR}/output_file.cpp
   ${CMAKE_CURRENT_LIST_DIR}/view_json.cpp
   ${CMAKE_CURRENT_LIST_DIR}/options.cpp)
 target_include_directories(delta_render_core PUBLIC ${CMAKE_CURRENT_LIST_DIR} ${GLM_INCLUDE_DIR})

@@ -4,9 +4,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
 #include <unistd.h>
 
+#include "output_file.h"
 #include "view_json.h"
 
 static void append(ViewJson* vj, const char* format, ...) __attribute__((format(printf, 2, 3)));
@@ -104,24 +104,9 @@ int view_json_write(ViewJson* vj, const char* path, char* err, size_t errlen) {
     snprintf(err, errlen, "%s: out of memory building the view JSON", path);
     return -1;
   }
-  size_t len = strlen(path);
-  char* tmp = (char*)malloc(len + 16);
-  if (!tmp) {
-    snprintf(err, errlen, "%s: out of memory", path);
-    return -1;
-  }
-  snprintf(tmp, len + 16, "%s.tmp.XXXXXX", path);
-  int fd = mkstemp(tmp);
-  if (fd >= 0) { /* mkstemp makes it 0600; the output gets the usual 0666 less the umask */
-    mode_t mask = umask(0);
-    umask(mask);
-    fchmod(fd, 0666 & ~mask);
-  }
-  if (fd < 0) {
-    snprintf(err, errlen, "%s: cannot create a temporary file beside it: %s", path, strerror(errno));
-    free(tmp);
-    return -1;
-  }
+  char* tmp = NULL;
+  int fd = output_temp_create(path, &tmp, err, errlen);
+  if (fd < 0) return -1;
   size_t done = 0;
   while (done < vj->length) {
     ssize_t w = write(fd, vj->text + done, vj->length - done);
