@@ -38,27 +38,16 @@ uint32_t pixel_msg_count(const void* msg, long bytes, long node, long type) {
 }
 
 uint32_t pixel_msg_check(const void* msg, long bytes, int64_t screen_pixels, long node, long type) {
-  PixelMsgHeader h;
-  if (bytes < (long)sizeof h) {
-    fprintf(stderr, "compose: message type %ld from node %ld is %ld bytes, shorter than its header\n",
-            type, node, bytes);
-    exit(1);
-  }
-  memcpy(&h, msg, sizeof h);
-  if ((long)(sizeof h + (size_t)h.count * sizeof(QueuedPixel)) != bytes) {
-    fprintf(stderr, "compose: message type %ld from node %ld: %u pixels do not fill its %ld bytes\n",
-            type, node, h.count, bytes);
-    exit(1);
-  }
-  const QueuedPixel* q = (const QueuedPixel*)((const unsigned char*)msg + sizeof h);
-  for (uint32_t k = 0; k < h.count; k++) {
+  const uint32_t count = pixel_msg_count(msg, bytes, node, type); /* header and length checked */
+  const QueuedPixel* q = (const QueuedPixel*)((const unsigned char*)msg + sizeof(PixelMsgHeader));
+  for (uint32_t k = 0; k < count; k++) {
     if ((int64_t)q[k].pos >= screen_pixels) {
       fprintf(stderr, "compose: message type %ld from node %ld: pixel %u at index %u is off screen\n",
               type, node, k, q[k].pos);
       exit(1);
     }
   }
-  return h.count;
+  return count;
 }
 
 int64_t pixel_msg_compose(pixel_t* zbuf, const void* msg) {
@@ -75,21 +64,10 @@ int64_t pixel_msg_compose(pixel_t* zbuf, const void* msg) {
 
 int64_t pixel_msg_compose_checked(pixel_t* zbuf, const void* msg, long bytes, int64_t screen_pixels,
                                   long node, long type) {
-  PixelMsgHeader h;
-  if (bytes < (long)sizeof h) {
-    fprintf(stderr, "compose: message type %ld from node %ld is %ld bytes, shorter than its header\n",
-            type, node, bytes);
-    exit(1);
-  }
-  memcpy(&h, msg, sizeof h);
-  if ((long)(sizeof h + (size_t)h.count * sizeof(QueuedPixel)) != bytes) {
-    fprintf(stderr, "compose: message type %ld from node %ld: %u pixels do not fill its %ld bytes\n",
-            type, node, h.count, bytes);
-    exit(1);
-  }
-  const QueuedPixel* q = (const QueuedPixel*)((const unsigned char*)msg + sizeof h);
+  const uint32_t count = pixel_msg_count(msg, bytes, node, type); /* header and length checked */
+  const QueuedPixel* q = (const QueuedPixel*)((const unsigned char*)msg + sizeof(PixelMsgHeader));
   uint32_t bad = 0;
-  for (uint32_t k = 0; k < h.count; k++) {
+  for (uint32_t k = 0; k < count; k++) {
     uint32_t pos = q[k].pos;
     bad |= (uint32_t)((int64_t)pos >= screen_pixels);
     pos = (int64_t)pos < screen_pixels ? pos : 0; /* never write off the screen */
@@ -100,5 +78,5 @@ int64_t pixel_msg_compose_checked(pixel_t* zbuf, const void* msg, long bytes, in
     fprintf(stderr, "compose: message type %ld from node %ld holds a pixel off the screen\n", type, node);
     exit(1);
   }
-  return h.count;
+  return count;
 }
