@@ -1,4 +1,4 @@
-/* gather.cpp: §5 (end), the composed parts to node 0 along x then y. */
+/* gather.cpp: §5 (end), the composed parts to node 0 along x then y, as 24-bit colour. */
 #include "gather.h"
 #include "msg_types.h"
 #include "pixel_queue.h"
@@ -8,13 +8,18 @@
 #include <stdlib.h>
 #include <string.h>
 
-int gather_init(GatherContext* g, const RegionMap* map, char* err, size_t errlen) {
+#define RGB_BYTES 3
+
+int gather_init(GatherContext* g, const RegionMap* map, int my_node, char* err, size_t errlen) {
   memset(g, 0, sizeof *g);
   for (int i = 0; i < map->rows; i++)
     if (map->row_sets[i].pixels > g->capacity) g->capacity = map->row_sets[i].pixels;
-  g->scratch = (pixel_t*)malloc((size_t)(g->capacity + 1) * sizeof(pixel_t));
-  if (!g->scratch) {
+  g->scratch = (uint8_t*)malloc((size_t)(g->capacity + 1) * RGB_BYTES);
+  if (my_node % map->cols == 0)
+    g->image = (uint8_t*)malloc((size_t)map->width * map->height * RGB_BYTES);
+  if (!g->scratch || (my_node % map->cols == 0 && !g->image)) {
     snprintf(err, errlen, "gather: out of memory for %lld pixels", (long long)g->capacity);
+    gather_free(g);
     return -1;
   }
   return 0;
@@ -22,42 +27,75 @@ int gather_init(GatherContext* g, const RegionMap* map, char* err, size_t errlen
 
 void gather_free(GatherContext* g) {
   free(g->scratch);
+  free(g->image);
   memset(g, 0, sizeof *g);
 }
 
-void gather_to_node0(GatherContext* g, const RegionMap* map, int my_node, pixel_t* zbuf) {
+/* The colours of the pixels of runs, packed in run order; returns the pixels. */
+static int64_t pack_colours(const pixel_t* zbuf, const PixelRun* runs, int32_t count, const uint8_t bg[3],
+                            uint8_t* out) {
+  int64_t n = 0;
+  for (int32_t k = 0; k < count; k++)
+    for (int32_t t = runs[k].begin; t < runs[k].end; t++, n++) pixel_to_rgb8(zbuf[t], bg, out + RGB_BYTES * n);
+  return n;
+}
+
+/* Packed colours to the positions of runs in a picture, or (to_picture 0) the other way. */
+static int64_t copy_runs(uint8_t* image, const PixelRun* runs, int32_t count, uint8_t* packed, int to_picture) {
+  int64_t n = 0;
+  for (int32_t k = 0; k < count; k++) {
+    const size_t len = (size_t)(runs[k].end - runs[k].begin);
+    uint8_t* at = image + (size_t)RGB_BYTES * runs[k].begin;
+    if (to_picture)
+      memcpy(at, packed + RGB_BYTES * n, len * RGB_BYTES);
+    else
+      memcpy(packed + RGB_BYTES * n, at, len * RGB_BYTES);
+    n += (int64_t)len;
+  }
+  return n;
+}
+
+static void send_packed(GatherContext* g, long type, int64_t pixels, long to) {
+  csend(type, g->scratch, (long)(pixels * RGB_BYTES), to, 0);
+  g->bytes_sent += pixels * RGB_BYTES;
+  g->messages_sent++;
+}
+
+/* One part into the picture: its size and sender checked before it is placed. */
+static void receive_part(GatherContext* g, long type, const RunSet* s, const PixelRun* runs, long from) {
+  const long bytes = (long)(s->pixels * RGB_BYTES);
+  crecv(type, g->scratch, bytes);
+  portion_msg_check(type, infocount(), infonode(), bytes, from);
+  copy_runs(g->image, runs, s->count, g->scratch, 1);
+}
+
+const uint8_t* gather_to_node0(GatherContext* g, const RegionMap* map, int my_node, const pixel_t* zbuf,
+                               const uint8_t background[3]) {
   const int c = map->cols, r = map->rows;
   const int i = my_node / c, j = my_node % c;
   g->bytes_sent = 0;
   g->messages_sent = 0;
+  const RunSet* own = &map->node_sets[my_node];
   if (j != 0) {
-    const RunSet* s = &map->node_sets[my_node];
-    int64_t n = region_pack(zbuf, region_node_runs(map, my_node), s->count, g->scratch);
-    csend(MSG_GATHER_X + j, g->scratch, (long)(n * sizeof(pixel_t)), (long)i * c, 0);
-    g->bytes_sent += n * (int64_t)sizeof(pixel_t);
-    g->messages_sent++;
-    return;
+    int64_t n = pack_colours(zbuf, region_node_runs(map, my_node), own->count, background, g->scratch);
+    send_packed(g, MSG_GATHER_X + j, n, (long)i * c);
+    return NULL;
   }
+  /* column 0: its own part, then its row's, into the picture */
+  const PixelRun* runs = region_node_runs(map, my_node);
+  for (int32_t k = 0; k < own->count; k++)
+    for (int32_t t = runs[k].begin; t < runs[k].end; t++) pixel_to_rgb8(zbuf[t], background, g->image + RGB_BYTES * t);
   for (int jj = 1; jj < c; jj++) {
-    int node = i * c + jj;
-    const RunSet* s = &map->node_sets[node];
-    crecv(MSG_GATHER_X + jj, g->scratch, (long)(s->pixels * sizeof(pixel_t)));
-    portion_msg_check(MSG_GATHER_X + jj, infocount(), infonode(), (long)(s->pixels * sizeof(pixel_t)), node);
-    region_unpack_copy(zbuf, region_node_runs(map, node), s->count, g->scratch);
+    const int node = i * c + jj;
+    receive_part(g, MSG_GATHER_X + jj, &map->node_sets[node], region_node_runs(map, node), node);
   }
   if (i != 0) {
     const RunSet* s = &map->row_sets[i];
-    int64_t n = region_pack(zbuf, region_row_runs(map, i), s->count, g->scratch);
-    csend(MSG_GATHER_Y + i, g->scratch, (long)(n * sizeof(pixel_t)), 0, 0);
-    g->bytes_sent += n * (int64_t)sizeof(pixel_t);
-    g->messages_sent++;
-    return;
+    int64_t n = copy_runs(g->image, region_row_runs(map, i), s->count, g->scratch, 0);
+    send_packed(g, MSG_GATHER_Y + i, n, 0);
+    return NULL;
   }
-  for (int ii = 1; ii < r; ii++) {
-    const RunSet* s = &map->row_sets[ii];
-    crecv(MSG_GATHER_Y + ii, g->scratch, (long)(s->pixels * sizeof(pixel_t)));
-    portion_msg_check(MSG_GATHER_Y + ii, infocount(), infonode(), (long)(s->pixels * sizeof(pixel_t)),
-                      (long)ii * c);
-    region_unpack_copy(zbuf, region_row_runs(map, ii), s->count, g->scratch);
-  }
+  for (int ii = 1; ii < r; ii++)
+    receive_part(g, MSG_GATHER_Y + ii, &map->row_sets[ii], region_row_runs(map, ii), (long)ii * c);
+  return g->image;
 }

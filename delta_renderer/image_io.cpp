@@ -16,19 +16,31 @@ static uint8_t to_byte(float v) {
   return (uint8_t)(v * 255.0f + 0.5f);
 }
 
+void image_background_rgb8(const float background[3], uint8_t out[3]) {
+  for (int k = 0; k < 3; k++) out[k] = to_byte(background[k]);
+}
+
 void image_resolve(const ZBuffer* zbuf, const float background[3], int channels, uint8_t* out) {
-  const uint8_t bg[3] = {to_byte(background[0]), to_byte(background[1]), to_byte(background[2])};
+  uint8_t bg[3];
+  image_background_rgb8(background, bg);
   const size_t n = (size_t)zbuf->width * zbuf->height;
   for (size_t i = 0; i < n; i++) {
-    pixel_t p = zbuf->pixels[i];
     uint8_t* o = out + i * channels;
-    if (p == PIXEL_EMPTY) {
-      o[0] = bg[0]; o[1] = bg[1]; o[2] = bg[2];
-    } else {
-      uint32_t rgba = pixel_rgba(p);
-      o[0] = (uint8_t)rgba; o[1] = (uint8_t)(rgba >> 8); o[2] = (uint8_t)(rgba >> 16);
-    }
+    pixel_to_rgb8(zbuf->pixels[i], bg, o);
     if (channels == 4) o[3] = 255;
+  }
+}
+
+void image_rgb_to_channels(const uint8_t* rgb, int64_t pixels, int channels, uint8_t* out) {
+  if (channels == 3) {
+    memcpy(out, rgb, (size_t)pixels * 3);
+    return;
+  }
+  for (int64_t i = 0; i < pixels; i++) {
+    out[4 * i] = rgb[3 * i];
+    out[4 * i + 1] = rgb[3 * i + 1];
+    out[4 * i + 2] = rgb[3 * i + 2];
+    out[4 * i + 3] = 255;
   }
 }
 

@@ -18,5 +18,6 @@
 #define MSG_DIST_HEADER (MSG_COMPOSE_BASE + 9 * 10000L)    /* scene header and triangle count */
 #define MSG_DIST_DATA (MSG_COMPOSE_BASE + 9 * 10000L + 1)  /* a small group of triangles */
 #define MSG_DIST_ABORT (MSG_COMPOSE_BASE + 9 * 10000L + 2) /* node 0 failed while reading */
+#define MSG_REPORT_RECORDS (MSG_COMPOSE_BASE + 10 * 10000L) /* a node's per-frame records, after the run */
 
 #endif

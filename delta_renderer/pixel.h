@@ -41,6 +41,19 @@ static inline uint32_t pixel_rgba(pixel_t p) { return (uint32_t)p; }
 
 static inline pixel_t pixel_min(pixel_t a, pixel_t b) { return a < b ? a : b; }
 
+/* The pixel's 24-bit colour as the picture shows it: background (3 bytes) where empty. */
+static inline void pixel_to_rgb8(pixel_t p, const uint8_t background[3], uint8_t* out) {
+  if (p == PIXEL_EMPTY) {
+    out[0] = background[0];
+    out[1] = background[1];
+    out[2] = background[2];
+  } else {
+    out[0] = (uint8_t)p;
+    out[1] = (uint8_t)(p >> 8);
+    out[2] = (uint8_t)(p >> 16);
+  }
+}
+
 /* ---- An active pixel on the wire (DPF/DPFL/DPFS/DPFSL messages, §4.5 and §4.7) ----
  *
  * What a pixel must carry: its position (an index below width * height: 2048 x 2048 = 2^22 at

@@ -153,34 +153,3 @@ void region_map_free(RegionMap* map) {
   memset(map, 0, sizeof *map);
 }
 
-int64_t region_pack(const pixel_t* zbuf, const PixelRun* runs, int32_t count, pixel_t* out) {
-  int64_t n = 0;
-  for (int32_t k = 0; k < count; k++) {
-    int64_t len = runs[k].end - runs[k].begin;
-    memcpy(out + n, zbuf + runs[k].begin, (size_t)len * sizeof(pixel_t));
-    n += len;
-  }
-  return n;
-}
-
-int64_t region_unpack_copy(pixel_t* zbuf, const PixelRun* runs, int32_t count, const pixel_t* in) {
-  int64_t n = 0;
-  for (int32_t k = 0; k < count; k++) {
-    int64_t len = runs[k].end - runs[k].begin;
-    memcpy(zbuf + runs[k].begin, in + n, (size_t)len * sizeof(pixel_t));
-    n += len;
-  }
-  return n;
-}
-
-int64_t region_unpack_min(pixel_t* zbuf, const PixelRun* runs, int32_t count, const pixel_t* in) {
-  int64_t n = 0;
-  for (int32_t k = 0; k < count; k++) {
-    pixel_t* dst = zbuf + runs[k].begin;
-    int64_t len = runs[k].end - runs[k].begin;
-    const pixel_t* src = in + n;
-    for (int64_t t = 0; t < len; t++) dst[t] = pixel_min(dst[t], src[t]);
-    n += len;
-  }
-  return n;
-}

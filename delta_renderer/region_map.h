@@ -58,11 +58,5 @@ static inline const PixelRun* region_row_runs(const RegionMap* m, int row) {
   return m->row_runs + m->row_sets[row].first;
 }
 
-/* Copy the pixels of runs into out, packed in run order; returns the pixels copied. */
-int64_t region_pack(const pixel_t* zbuf, const PixelRun* runs, int32_t count, pixel_t* out);
-/* Write packed pixels back at the positions of runs (a plain copy: the gather). */
-int64_t region_unpack_copy(pixel_t* zbuf, const PixelRun* runs, int32_t count, const pixel_t* in);
-/* Depth-composite packed pixels into the positions of runs (pixel_min). */
-int64_t region_unpack_min(pixel_t* zbuf, const PixelRun* runs, int32_t count, const pixel_t* in);
 
 #endif

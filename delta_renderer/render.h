@@ -199,6 +199,10 @@ void render_triangles(const FrameSetup* setup, const Triangle* tris, long count,
 /* Colour of every pixel (the background where empty) into out: width*height*channels bytes,
  * channels 3 (RGB) or 4 (RGBA, alpha 255), top row first. */
 void image_resolve(const ZBuffer* zbuf, const float background[3], int channels, uint8_t* out);
+/* The background colour as the picture's 3 bytes. */
+void image_background_rgb8(const float background[3], uint8_t out[3]);
+/* A packed RGB picture of pixels pixels as channels 3 (a copy) or 4 (alpha 255). */
+void image_rgb_to_channels(const uint8_t* rgb, int64_t pixels, int channels, uint8_t* out);
 
 /* Write an RGB/RGBA PNG via a temporary file renamed into place. 0, or -1 with a message. */
 int image_write_png(const char* path, const uint8_t* pixels, int width, int height, int channels,

@@ -11,7 +11,9 @@
 
 #include "distribute.h"
 #include "gather.h"
+#include "msg_types.h"
 #include "output_file.h"
+#include "pixel_queue.h"
 #include "render.h"
 #include "sim_cost.h"
 #include "../nx_shim/logical_mesh.h"
@@ -321,6 +323,31 @@ static int any_failed(int failed) {
   return (int)x[0];
 }
 
+/* Collective, after the last frame: every node's per-frame records to node 0, which holds them
+ * frame-major (records[frame * nodes + node]). Once per run rather than a collection per frame:
+ * at 512 simulated nodes each frame's collective was some 4,600 messages of host time. */
+static void collect_records(const NodeFrameRecord* mine, int frames, NodeFrameRecord* records) {
+  const int nodes = (int)numnodes(), me = (int)mynode();
+  const long bytes = (long)(sizeof(NodeFrameRecord) * (size_t)frames);
+  if (me != 0) {
+    csend(MSG_REPORT_RECORDS, mine, bytes, 0, 0);
+    return;
+  }
+  NodeFrameRecord* theirs = (NodeFrameRecord*)malloc((size_t)bytes);
+  if (!theirs) {
+    fprintf(stderr, "sort-last: node 0: out of memory for the report's records\n");
+    exit(1);
+  }
+  for (int f = 0; f < frames; f++) records[(int64_t)f * nodes] = mine[f];
+  for (int k = 1; k < nodes; k++) {
+    crecv(MSG_REPORT_RECORDS, theirs, bytes);
+    const long from = infonode();
+    portion_msg_check(MSG_REPORT_RECORDS, infocount(), from, bytes, from);
+    for (int f = 0; f < frames; f++) records[(int64_t)f * nodes + from] = theirs[f];
+  }
+  free(theirs);
+}
+
 int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const char* program) {
   const int nodes = (int)numnodes(), me = (int)mynode();
   char err[4096];
@@ -408,7 +435,7 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
   if (!failed && (so->dump_dir[0] || (so->check && me == 0)) &&
       zbuf_alloc(&aux, settings.width, settings.height, err, sizeof err) != 0)
     failed = 1;
-  if (!failed && gather_init(&gather, &ctx.map, err, sizeof err) != 0) failed = 1;
+  if (!failed && gather_init(&gather, &ctx.map, me, err, sizeof err) != 0) failed = 1;
   if (!failed && so->dump_dir[0] && mkdir(so->dump_dir, 0777) != 0 && errno != EEXIST) {
     snprintf(err, sizeof err, "--dump-subimages: cannot create %s: %s", so->dump_dir, strerror(errno));
     failed = 1;
@@ -425,27 +452,30 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
   if (failed == 1) fprintf(stderr, "%s: node %d: %s\n", program, me, err);
   const size_t picture_bytes = (size_t)settings.width * settings.height * ropts->png_channels;
   uint8_t* picture = (me == 0 && ropts->png_pattern[0]) ? (uint8_t*)malloc(picture_bytes) : NULL;
+  /* --check: the one-node render's picture, to hold the gathered one against */
+  uint8_t* reference = (me == 0 && so->check) ? (uint8_t*)malloc((size_t)settings.width * settings.height * 3) : NULL;
   const int frames = last - first + 1;
   const int want_report = so->report[0] != 0;
   NodeFrameRecord* records = (me == 0 && want_report)
                                  ? (NodeFrameRecord*)malloc(sizeof(NodeFrameRecord) * (size_t)frames * nodes)
                                  : NULL;
-  NodeFrameRecord* gathered = want_report ? (NodeFrameRecord*)malloc(sizeof(NodeFrameRecord) * (size_t)nodes) : NULL;
-  long* xlens = want_report ? (long*)malloc(sizeof(long) * (size_t)nodes) : NULL;
+  /* a node's own records stay with it until the run ends (collect_records) */
+  NodeFrameRecord* my_records =
+      want_report ? (NodeFrameRecord*)calloc((size_t)frames, sizeof(NodeFrameRecord)) : NULL;
   double* frame_max = (double*)calloc((size_t)frames * 4, sizeof(double));
-  if ((me == 0 && ropts->png_pattern[0] && !picture) || (me == 0 && want_report && !records) ||
-      (want_report && (!gathered || !xlens)) || !frame_max) {
+  if ((me == 0 && ropts->png_pattern[0] && !picture) || (me == 0 && so->check && !reference) ||
+      (me == 0 && want_report && !records) ||
+      (want_report && !my_records) || !frame_max) {
     fprintf(stderr, "%s: node %d: out of memory for the run's records\n", program, me);
     failed = 1;
   }
+  if (records) memset(records, 0, sizeof(NodeFrameRecord) * (size_t)frames * nodes);
   if (any_failed(failed)) {
     scene_free(&local);
     scene_free(&full);
     compose_free(&ctx);
     return leave(1);
   }
-  if (xlens)
-    for (int n = 0; n < nodes; n++) xlens[n] = sizeof(NodeFrameRecord);
 
   if (me == 0)
     printf("sort-last: scene %s, %lld triangles on %d nodes (mesh %ld x %ld), scheme %s, distribution %s"
@@ -467,20 +497,12 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
   ctx.sim = sim.active ? &sim : NULL;
   double sum[4] = {0, 0, 0, 0};
   int status = 0;
-  for (int f = first; f <= last && status == 0; f++) {
+  /* a failure node 0 found after the frame's last collective (--check, --png): it ends the run at
+   * the next frame's start, the one collective that frame begins with anyway */
+  int carried_failure = 0;
+  for (int f = first; f <= last; f++) {
     frame_setup(&local, f, ropts->frames, &settings, &setup, err, sizeof err);
     int frame_failed = 0;
-    if (so->dump_dir[0]) {
-      /* the sub-image as it stands before composition, drawn apart and untimed */
-      RenderStats ds;
-      render_stats_clear(&ds);
-      zbuf_clear(&aux);
-      render_triangles(&setup, local.tris, (long)local.num_triangles, &aux, NULL, &ds);
-      if (dump_subimage(so->dump_dir, me, &aux, err, sizeof err) != 0) {
-        fprintf(stderr, "%s: node %d: %s\n", program, me, err);
-        frame_failed = 1;
-      }
-    }
     zbuf_clear(&zbuf);
     RenderStats stats;
     render_stats_clear(&stats);
@@ -488,7 +510,12 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
     sim_charge_frame(&sim, &stats, &ctx.counters, setup.num_lights);
     double rend, comp;
     int64_t active = 0;
-    gsync();
+    /* every node starts the frame together (the barrier of the frame's timing), and stops here
+     * together if anything failed since the last frame */
+    if (any_failed(carried_failure)) {
+      status = 1;
+      break;
+    }
     double t0 = dclock();
     if (overlapped) {
       DpfsRenderUser u;
@@ -519,17 +546,33 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
       comp = t2 - prepared;
     }
     ctx.counters.active_pixels = active;
+    /* the maximum over nodes; as a reduction it also brings every node to the gather together */
     double m[3] = {rend, comp, rend + comp}, work[3];
     gdhigh(m, 3, work);
-    gsync();
     double g0 = dclock();
-    gather_to_node0(&gather, &ctx.map, me, zbuf.pixels);
+    uint8_t background[3];
+    image_background_rgb8(local.background, background);
+    const uint8_t* gathered = gather_to_node0(&gather, &ctx.map, me, zbuf.pixels, background);
     double g = dclock() - g0, gmax[1] = {g}, gwork[1];
     gdhigh(gmax, 1, gwork);
+    if (so->dump_dir[0]) {
+      /* the sub-image as it stood before composition, drawn again apart and untimed */
+      RenderStats ds;
+      render_stats_clear(&ds);
+      zbuf_clear(&aux);
+      render_triangles(&setup, local.tris, (long)local.num_triangles, &aux, NULL, &ds);
+      if (dump_subimage(so->dump_dir, me, &aux, err, sizeof err) != 0) {
+        fprintf(stderr, "%s: node %d: %s\n", program, me, err);
+        frame_failed = 1;
+      }
+    }
     /* every message of the frame is taken by now: one still waiting is a stray */
     int stray = compose_leftover_check(f, err, sizeof err) != 0;
     if (stray) fprintf(stderr, "%s: %s\n", program, err);
-    if (any_failed(stray)) frame_failed = 1;
+    if (any_failed(stray | frame_failed)) {
+      status = 1;
+      break;
+    }
     double* fm = frame_max + 4 * (f - first);
     fm[0] = m[0];
     fm[1] = m[1];
@@ -549,8 +592,7 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
       rec.charged_compose_s = sim.compose_s;
       rec.triangle_cycles = sim.triangle_cycles;
       rec.fragment_cycles = sim.fragment_cycles;
-      gcolx(&rec, xlens, gathered);
-      if (me == 0) memcpy(records + (int64_t)(f - first) * nodes, gathered, sizeof(NodeFrameRecord) * (size_t)nodes);
+      my_records[f - first] = rec;
     }
     if (me == 0) {
       const ComposeCounters* c = &ctx.counters;
@@ -565,10 +607,11 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
         render_stats_clear(&cs);
         zbuf_clear(&aux);
         render_triangles(&setup, full.tris, (long)full.num_triangles, &aux, NULL, &cs);
+        image_resolve(&aux, local.background, 3, reference);
         int64_t differ = 0, first_diff = -1;
         const int64_t z = (int64_t)settings.width * settings.height;
         for (int64_t t = 0; t < z; t++)
-          if (aux.pixels[t] != zbuf.pixels[t]) {
+          if (memcmp(reference + 3 * t, gathered + 3 * t, 3) != 0) {
             if (first_diff < 0) first_diff = t;
             differ++;
           }
@@ -584,7 +627,7 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
       }
       if (picture && !frame_failed) {
         options_png_name(ropts->png_pattern, f, png_name, sizeof png_name, &png_numbered, err, sizeof err);
-        image_resolve(&zbuf, local.background, ropts->png_channels, picture);
+        image_rgb_to_channels(gathered, (int64_t)settings.width * settings.height, ropts->png_channels, picture);
         if (image_write_png(png_name, picture, settings.width, settings.height, ropts->png_channels, err,
                             sizeof err) != 0) {
           fprintf(stderr, "%s: %s\n", program, err);
@@ -592,9 +635,17 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
         }
       }
     }
-    if (any_failed(frame_failed)) status = 1;
+    carried_failure = frame_failed;
   }
+  if (status == 0 && any_failed(carried_failure)) status = 1;
+  /* Simulated, all nodes share one process and must report its one peak: every node reads it
+   * before any node sends its records (the copies of messages in flight would raise it), so the
+   * collection waits for a barrier. Node 0's records are resident from the start (memset above). */
   long peak[1] = {(long)peak_memory_bytes()};
+  if (status == 0 && want_report) {
+    gsync();
+    collect_records(my_records, frames, records);
+  }
   long* peaks = (long*)malloc(sizeof(long) * (size_t)nodes);
   long* plens = (long*)malloc(sizeof(long) * (size_t)nodes);
   for (int n = 0; n < nodes; n++) plens[n] = sizeof(long);
@@ -640,9 +691,9 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
   free(peaks);
   free(plens);
   free(picture);
+  free(reference);
   free(records);
-  free(gathered);
-  free(xlens);
+  free(my_records);
   free(frame_max);
   gather_free(&gather);
   zbuf_free(&zbuf);

@@ -74,7 +74,7 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
   CHECK(rc == 0, "compose_init: %s", err);
   if (rc != 0) return;
   GatherContext gather;
-  rc = gather_init(&gather, &ctx.map, err, sizeof err);
+  rc = gather_init(&gather, &ctx.map, me, err, sizeof err);
   CHECK(rc == 0, "gather_init: %s", err);
   const int64_t z = (int64_t)width * height;
   pixel_t* zbuf = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
@@ -141,10 +141,16 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
     if (kind == SYNTH_EMPTY && scheme >= SCHEME_DPF)
       CHECK(cn->pixels_sent[0] + cn->pixels_sent[1] == 0, "a sparse scheme sent pixels of an empty frame");
     /* the gather */
-    gather_to_node0(&gather, &ctx.map, me, zbuf);
-    if (me == 0) {
+    const uint8_t background[3] = {12, 34, 56};
+    const uint8_t* picture = gather_to_node0(&gather, &ctx.map, me, zbuf, background);
+    CHECK((me == 0) == (picture != NULL), "the gather returned %s picture on node %d", picture ? "a" : "no", me);
+    if (me == 0 && picture) {
       int64_t bad = 0;
-      for (int64_t t = 0; t < z; t++) bad += zbuf[t] != ref[t];
+      for (int64_t t = 0; t < z; t++) {
+        uint8_t want[3];
+        pixel_to_rgb8(ref[t], background, want);
+        bad += memcmp(want, picture + 3 * t, 3) != 0;
+      }
       CHECK(bad == 0, "frame %d: gathered image differs in %lld pixels", frame, (long long)bad);
     }
   }

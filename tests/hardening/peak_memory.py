@@ -51,7 +51,9 @@ def data_bytes(rep, node, triangles, generated):
     portion = -(-z // r)  # the largest phase-1 portion
     d = TRIANGLE * triangles + PIXEL * z           # the share and the Z-buffer
     d += 4 * z + 8 * 2 * (h + n) + 16 * (n + r)    # region map: owner per pixel, runs, sets
-    d += PIXEL * (portion + 1)                     # gather scratch
+    d += 3 * (portion + 1)                         # gather scratch: 24-bit colour
+    if node % c == 0:
+        d += 3 * z                                 # the picture a row's parts pass through
     d += 8 * n                                     # node row/column tables
     if scheme == "bs":
         d += PIXEL * (z // 2 + 3)
@@ -67,10 +69,10 @@ def data_bytes(rep, node, triangles, generated):
     else:
         raise SystemExit("peak_memory.py: unknown scheme %r" % scheme)
     frames = len(rep["frames"])
-    d += 4 * RECORD * n + frames * 8 * 4            # report: gathered records, frame maxima
+    d += frames * RECORD + frames * 8 * 4           # report: the node's own records, frame maxima
     if node == 0:
         d += 3 * TRIANGLE * LARGE_GROUP + 40 * n     # distribution: raw and two packed groups
-        d += frames * n * RECORD                     # the report's records
+        d += frames * (n + 1) * RECORD               # the report's records, one node's as received
         if generated:
             d += TRIANGLE * rep["triangles"]         # the whole generated scene
     return d
