@@ -5,15 +5,15 @@
 # never fails on speed.
 #   bench/compose_ab.sh BUILD_DIR RANKS SCENE REPEAT "CONFIG 1" "CONFIG 2" ...
 # e.g. bench/compose_ab.sh /tmp/build 2 teapot 5 "--scheme dpfl" "--scheme dpfsl --buffer-bytes 4032"
-# Beyond 2 ranks the runs yield when idle (--mca mpi_yield_when_idle 1).
+# A configuration may begin with environment settings for every rank, NAME=VALUE words (e.g.
+# "NX_WAIT=spin --scheme dpfl"), and with "yield" (--mca mpi_yield_when_idle 1, which the
+# README's oversubscribed runs use: Open MPI yields the core at every empty poll).
 set -u
 build=${1:?build directory}
 np=${2:?rank count}
 scene=${3:?scene}
 reps=${4:?repetitions}
 shift 4
-x=""
-[ "$np" -gt 2 ] && x="--mca mpi_yield_when_idle 1"
 d=$(mktemp -d "${TMPDIR:-/tmp}/compose_ab.XXXXXX")
 trap 'rm -rf "$d"' EXIT INT TERM
 r=1
@@ -21,9 +21,20 @@ while [ "$r" -le "$reps" ]; do
   i=0
   for cfg in "$@"; do
     i=$((i + 1))
+    x=""
+    args=""
+    for w in $cfg; do
+      case "$w" in
+        yield) x="$x --mca mpi_yield_when_idle 1" ;;
+        noyield) x="$x --mca mpi_yield_when_idle 0" ;;
+        -*) args="$args $w" ;;
+        *=*) [ -z "$args" ] && x="$x -x $w" || args="$args $w" ;;
+        *) args="$args $w" ;;
+      esac
+    done
     # shellcheck disable=SC2086
     mpirun --allow-run-as-root --oversubscribe --mca btl self,vader --bind-to none $x -np "$np" \
-      "$build/delta_renderer/delta_sortlast" --scene "$scene" --quiet $cfg --report "$d/c$i-r$r.json" \
+      "$build/delta_renderer/delta_sortlast" --scene "$scene" --quiet $args --report "$d/c$i-r$r.json" \
       > "$d/out" 2>&1 || { echo "$scene $cfg: failed"; cat "$d/out"; exit 1; }
   done
   r=$((r + 1))

@@ -122,6 +122,7 @@ int main(int argc, char** argv) {
            "pixels/node", "bytes/node", "msgs/node");
   }
   double dpfl_comp = 0, dpfl_all = 0, dpfl_total = 0, dpfsl_total = 0, pp_comp = 0;
+  int ran_pp = 0, ran_dpfl = 0, ran_dpfsl = 0;
   for (int scheme = 0; scheme < SCHEME_COUNT; scheme++) {
     if (only >= 0 && scheme != only) continue;
     ComposeOptions opt;
@@ -196,20 +197,29 @@ int main(int argc, char** argv) {
              comp[reps / 2] * 1e3, comp[0] * 1e3, all[reps / 2] * 1e3, total[reps / 2] * 1e3,
              (double)sent[0] / nodes, (double)sent[1] / nodes, (double)sent[2] / nodes);
     if (scheme == SCHEME_DPFL) {
+      ran_dpfl = 1;
       dpfl_comp = comp[reps / 2];
       dpfl_all = all[reps / 2];
       dpfl_total = total[reps / 2];
     }
-    if (scheme == SCHEME_DPFSL) dpfsl_total = total[reps / 2];
-    if (scheme == SCHEME_PP) pp_comp = comp[reps / 2];
+    if (scheme == SCHEME_DPFSL) {
+      ran_dpfsl = 1;
+      dpfsl_total = total[reps / 2];
+    }
+    if (scheme == SCHEME_PP) {
+      ran_pp = 1;
+      pp_comp = comp[reps / 2];
+    }
     compose_free(&ctx);
   }
-  if (me == 0) {
+  /* the goals, as far as the schemes they name were run (one rank composes nothing) */
+  if (me == 0 && nodes > 1 && ran_dpfl) {
     const double icet = nodes <= 2 ? 1.0 : nodes <= 4 ? 1.9 : 3.3;
-    printf("DPFL: comp %.3f ms, all %.3f ms; IceT's best %.1f ms (the issue's figure for %d ranks);"
-           " PP comp / DPFL comp = %.1fx; DPFSL total / DPFL total = %.2f\n",
-           dpfl_comp * 1e3, dpfl_all * 1e3, icet, nodes <= 2 ? 2 : nodes <= 4 ? 4 : 8,
-           dpfl_comp > 0 ? pp_comp / dpfl_comp : 0.0, dpfl_total > 0 ? dpfsl_total / dpfl_total : 0.0);
+    printf("DPFL: comp %.3f ms, all %.3f ms; IceT's best %.1f ms (the issue's figure for %d ranks)",
+           dpfl_comp * 1e3, dpfl_all * 1e3, icet, nodes <= 2 ? 2 : nodes <= 4 ? 4 : 8);
+    if (ran_pp) printf("; PP comp / DPFL comp = %.1fx", pp_comp / dpfl_comp);
+    if (ran_dpfsl) printf("; DPFSL total / DPFL total = %.2f", dpfsl_total / dpfl_total);
+    printf("\n");
   }
   free(zbuf);
   free(image);

@@ -161,11 +161,8 @@ def launcher(a, n):
         cmd = [a.mpirun]
         if os.geteuid() == 0:
             cmd.append("--allow-run-as-root")
+        # more ranks than cores: the NX shim's waits yield the core (docs/NX.md, "Waiting")
         cmd += ["--oversubscribe", "--bind-to", "none"]
-        if n > (os.cpu_count() or 1):
-            # more ranks than cores: Open MPI's busy polling would starve the ranks that work; but
-            # each empty poll then costs a sched_yield (~15 us), so only when oversubscribed
-            cmd += ["--mca", "mpi_yield_when_idle", "1"]
         if a.hostfile:
             cmd += ["--hostfile", a.hostfile]
         return cmd + ["-np", str(n)]

@@ -7,6 +7,7 @@
  */
 #include <errno.h>
 #include <limits.h>
+#include <sched.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -87,6 +88,39 @@ static void nx_model_system_buffers(void) {
 }
 #endif
 
+/* The cores this process may run on. */
+static int usable_cores(void) {
+  cpu_set_t cpus;
+  return sched_getaffinity(0, sizeof cpus, &cpus) == 0 ? CPU_COUNT(&cpus) : 1;
+}
+
+int nx_wait_mode(int nodes_here) {
+  const char* mode = getenv("NX_WAIT");
+  if (!mode || !*mode || strcmp(mode, "auto") == 0)
+    return nodes_here > usable_cores() ? NX_WAIT_YIELD : NX_WAIT_SPIN;
+  if (strcmp(mode, "spin") == 0)
+    return NX_WAIT_SPIN;
+  if (strcmp(mode, "yield") == 0)
+    return NX_WAIT_YIELD;
+  fprintf(stderr, "nx: NX_WAIT='%s': expected spin, yield or auto\n", mode);
+  exit(2);
+}
+
+#ifndef NX_SMPI
+/* When the shim's waits yield (nx_engine_mpi.cpp, "waiting"), Open MPI's own yield at every empty
+ * poll (mpi_yield_when_idle, on by default when mpirun oversubscribes) is turned off unless the
+ * user set it: a DPFS node polls between triangles with work of its own, and a yield there costs
+ * a context switch each time (docs/NX.md, "Waiting"). Decided before MPI starts, from the local
+ * node count mpirun gives; the engine decides again from MPI once it runs. */
+static void nx_model_idle_waits(void) {
+  const char* here = getenv("OMPI_COMM_WORLD_LOCAL_SIZE");
+  if (!here || atoi(here) < 1)
+    return;
+  if (nx_wait_mode(atoi(here)) == NX_WAIT_YIELD)
+    setenv("OMPI_MCA_mpi_yield_when_idle", "0", 0);
+}
+#endif
+
 void nx_start(int* argc, char*** argv) {
   if (nx_started)
     return;
@@ -95,6 +129,7 @@ void nx_start(int* argc, char*** argv) {
   if (!initialized) {
 #ifndef NX_SMPI
     nx_model_system_buffers();
+    nx_model_idle_waits();
 #endif
     MPI_Init(argc, argv);
   }

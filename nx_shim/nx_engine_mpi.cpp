@@ -12,6 +12,7 @@
  */
 #include <errno.h>
 #include <limits.h>
+#include <sched.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,6 +22,36 @@
 
 static int g_finishing = 0;
 static long g_tag_limit = 0; /* types below travel as the MPI tag; tag g_tag_limit marks a header */
+
+/* ---- waiting (docs/NX.md, "Waiting") ----
+ * A wait polls. With a core for every node of this host that is the lowest latency. With more
+ * nodes than cores, a node that waits must give its core to the node it waits for: after
+ * NX_SPIN_POLLS polls in vain it yields at every further poll. Open MPI would yield at every
+ * empty poll anywhere (mpi_yield_when_idle, its default when oversubscribed), also in DPFS's
+ * msgdone polls between triangles, where the node has work of its own: nx_start turns that off
+ * unless the user set it (nx_core.cpp). NX_WAIT=spin or yield overrides the choice. */
+#define NX_SPIN_POLLS 64
+static int g_idle_yield = 0;
+
+static void idle_setup(void) {
+  /* collective, whatever NX_WAIT says on this node */
+  MPI_Comm local;
+  int here = 1;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, 0, MPI_INFO_NULL, &local);
+  MPI_Comm_size(local, &here);
+  MPI_Comm_free(&local);
+  g_idle_yield = nx_wait_mode(here) == NX_WAIT_YIELD;
+}
+
+/* After one poll of a wait: *polls counts the polls in vain since the last that took something. */
+static void idle_after_poll(int* polls, int progressed) {
+  if (progressed || !g_idle_yield) {
+    *polls = 0;
+    return;
+  }
+  if (++*polls >= NX_SPIN_POLLS)
+    sched_yield();
+}
 
 /* ---- posted receives and the unexpected queue ---- */
 
@@ -92,6 +123,7 @@ void nx_engine_start(void) {
   for (long i = 0; i < NX_MAX_MSGIDS; i++)
     g_free_ids[i] = NX_MAX_MSGIDS - 1 - i;
   g_free_count = NX_MAX_MSGIDS;
+  idle_setup();
 }
 
 void nx_engine_finish(void) {
@@ -294,32 +326,34 @@ static void run_deferred_handlers(void) {
   }
 }
 
-/* Blocks until one more message has been taken from MPI (or, polling, tried once). */
-static void wait_step(void) {
-  poll_once();
+/* One step of a wait: one more message taken from MPI, or a poll in vain (idle_after_poll). */
+static void wait_step(int* polls) {
+  idle_after_poll(polls, poll_once());
 }
 
 int nx_can_block(void) { return 0; }
 
 void nx_wait_request(MPI_Request* req) {
+  int polls = 0;
   for (;;) {
     run_deferred_handlers();
     int flag = 0;
     MPI_Test(req, &flag, MPI_STATUS_IGNORE);
     if (flag)
       return;
-    poll_once();
+    wait_step(&polls);
   }
 }
 
 static void wait_requests(MPI_Request* reqs, int n) {
+  int polls = 0;
   for (;;) {
     int flag = 0;
     MPI_Testall(n, reqs, &flag, MPI_STATUSES_IGNORE);
     if (flag)
       return;
     run_deferred_handlers();
-    poll_once();
+    wait_step(&polls);
   }
 }
 
@@ -480,11 +514,12 @@ long nx_do_crecv(long typesel, void* buf, long count, long nodesel, long ptypese
   init_post(&p, typesel, buf, count, nodesel, ptypesel, 0, soft, -1);
   if (!take_from_queue(&p)) {
     posted_append(&p);
+    int polls = 0;
     while (!p.done) {
       run_deferred_handlers();
       if (p.done)
         break;
-      wait_step();
+      wait_step(&polls);
     }
   }
   run_deferred_handlers();
@@ -594,11 +629,12 @@ long nx_do_msgwait(long mid, int soft) {
     if (s->nreq > 0)
       wait_requests(s->reqs, s->nreq);
   } else {
+    int polls = 0;
     while (!s->recv.done) {
       run_deferred_handlers();
       if (s->recv.done)
         break;
-      wait_step();
+      wait_step(&polls);
     }
   }
   run_deferred_handlers();
@@ -656,10 +692,11 @@ long nx_do_probe(long typesel, long nodesel, long ptypesel, long info[], int blo
   QueuedMessage* q;
   drain_available();
   run_deferred_handlers();
+  int polls = 0;
   while (!(q = find_queued(typesel, nodesel, ptypesel))) {
     if (!blocking)
       return 0;
-    wait_step();
+    wait_step(&polls);
     run_deferred_handlers();
   }
   nx_set_msginfo(q->type, q->length, q->node);

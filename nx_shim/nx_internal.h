@@ -27,6 +27,11 @@ void nx_start(int* argc, char*** argv);
 /* Prints "nx: node N: <message>" and ends the whole job with status 1. */
 [[noreturn]] void nx_fatal(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 
+/* How a wait spends its polls in vain (NX_WAIT=spin|yield|auto; auto: yield when this host has
+ * more nodes than cores). nodes_here: the nodes on this host. A bad NX_WAIT ends the job. */
+enum { NX_WAIT_SPIN = 0, NX_WAIT_YIELD = 1 };
+int nx_wait_mode(int nodes_here);
+
 /* Waits for an MPI request while serving incoming NX messages and handlers, so that a node
  * waiting in a collective never blocks a sender. */
 void nx_wait_request(MPI_Request* req);

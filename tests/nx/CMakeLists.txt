@@ -28,6 +28,22 @@ foreach(case default:4096: zero:4096:-x|NX_EAGER_BYTES=0 chosen:16384:-x|NX_EAGE
                        PASS_REGULAR_EXPRESSION "nx_eager: 2 nodes, btl_vader_eager_limit ${bytes} on every node")
 endforeach()
 
+# ---- waiting with more nodes than cores (docs/NX.md, "Waiting"): the shim's waits yield, so it
+# turns off Open MPI's yield at every empty poll (on by default when mpirun oversubscribes) unless
+# the user set it. Plain mpirun here: delta_add_mpi_test's flags set it. On the 2-core CI machine
+# 4 ranks oversubscribe.
+cmake_host_system_information(RESULT delta_cores QUERY NUMBER_OF_LOGICAL_CORES)
+if(delta_cores LESS 4)
+  add_test(NAME nx.wait.oversubscribed
+           COMMAND ${DELTA_MPIEXEC} --allow-run-as-root --oversubscribe --mca btl self,vader --bind-to none
+                   -np 4 $<TARGET_FILE:nx_eager> 0 mpi_yield_when_idle)
+  set_tests_properties(nx.wait.oversubscribed PROPERTIES TIMEOUT 60 LABELS mpi PROCESSORS 2
+                       PASS_REGULAR_EXPRESSION "nx_eager: 4 nodes, mpi_yield_when_idle 0 on every node")
+endif()
+delta_add_mpi_test(NAME nx.wait.user_mca NP 4 TIMEOUT 60 COMMAND $<TARGET_FILE:nx_eager> 1 mpi_yield_when_idle)
+set_tests_properties(nx.wait.user_mca PROPERTIES
+                     PASS_REGULAR_EXPRESSION "nx_eager: 4 nodes, mpi_yield_when_idle 1 on every node")
+
 # ---- real MPI: every call and its semantics on 1, 2, 3 and 4 ranks
 foreach(np 1 2 3 4)
   delta_add_mpi_test(NAME nx.conformance.np${np} NP ${np} TIMEOUT 120
@@ -56,6 +72,8 @@ function(nx_expect_failure name np timeout regex)
   set_tests_properties(${name} PROPERTIES TIMEOUT ${timeout} LABELS "mpi;bad_use" PROCESSORS 2)
 endfunction()
 set(bad $<TARGET_FILE:nx_bad_use>)
+nx_expect_failure(nx.wait.bad_value 2 60 "nx: NX_WAIT='often': expected spin, yield or auto"
+  -x NX_WAIT=often $<TARGET_FILE:nx_eager> 0)
 nx_expect_failure(nx.eager.bad_value 2 60 "nx: NX_EAGER_BYTES='lots' is not a byte count from 0 to 32768"
   -x NX_EAGER_BYTES=lots $<TARGET_FILE:nx_eager> 0)
 nx_expect_failure(nx.bad.eqmsglong 3 60
