@@ -500,6 +500,8 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
   /* a failure node 0 found after the frame's last collective (--check, --png): it ends the run at
    * the next frame's start, the one collective that frame begins with anyway */
   int carried_failure = 0;
+  uint8_t background[3]; /* the scene's, as the gathered picture's bytes */
+  image_background_rgb8(local.background, background);
   for (int f = first; f <= last; f++) {
     frame_setup(&local, f, ropts->frames, &settings, &setup, err, sizeof err);
     int frame_failed = 0;
@@ -550,8 +552,6 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
     double m[3] = {rend, comp, rend + comp}, work[3];
     gdhigh(m, 3, work);
     double g0 = dclock();
-    uint8_t background[3];
-    image_background_rgb8(local.background, background);
     const uint8_t* gathered = gather_to_node0(&gather, &ctx.map, me, zbuf.pixels, background);
     double g = dclock() - g0, gmax[1] = {g}, gwork[1];
     gdhigh(gmax, 1, gwork);
