@@ -167,6 +167,15 @@ if(DELTA_HAVE_SMPI)
                    ${DELTA_SMPIRUN_DELTA} -np 8 ${smpi_bin}/nx_bad_use_smpi mesh --mesh 3x3)
   set_tests_properties(nx.smpi.bad.eqmsglong nx.smpi.bad.mesh_misfit PROPERTIES TIMEOUT 60
                        LABELS "smpi;bad_use")
+  # smpirun-delta's fix of SimGrid 3.32's activity lists (nx_shim/smpi_activity_preload.c) is
+  # loaded and at work: DPFS's msgdone polls complete receives in tests, and each of those must
+  # leave its actor's list (the simulated figures are bench.smpi.sim_figures.*'s to guard)
+  add_test(NAME nx.smpi.activity_preload
+           COMMAND env DELTA_SMPI_PRELOAD_STATS=1 ${DELTA_SMPIRUN_DELTA} -np 16
+                   ${DELTA_SMPI_BIN_DIR}/delta_renderer/delta_render_smpi --scene teapot --scheme dpfs
+                   --frames 2 --res 128 --quiet)
+  set_tests_properties(nx.smpi.activity_preload PROPERTIES TIMEOUT 120 LABELS "smpi" PASS_REGULAR_EXPRESSION
+    "smpi_activity_preload: on \\(SimGrid 3.32\\); [1-9][0-9]* activities taken out of their actor's list after a test, 0 lists left alone")
   # NX_FAULT in the SMPI build (a SIGKILL there ends the whole simulation)
   set(sfault ${smpi_bin}/nx_fault_smpi)
   add_test(NAME nx.smpi.fault.kill
