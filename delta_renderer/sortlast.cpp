@@ -317,6 +317,20 @@ static int leave(int status) {
 }
 
 /* Every node learns whether any node failed. */
+/* Node 0 writes a frame's PNG only after the next agreement of every node (the next frame's
+ * start, or the run's end), so that a run that fails in a frame leaves no picture of it. */
+static int write_pending_png(int* pending, const char* name, const uint8_t* picture, const RenderSettings* settings,
+                             int channels, const char* program) {
+  if (!*pending) return 0;
+  *pending = 0;
+  char err[512];
+  if (image_write_png(name, picture, settings->width, settings->height, channels, err, sizeof err) != 0) {
+    fprintf(stderr, "%s: %s\n", program, err);
+    return -1;
+  }
+  return 0;
+}
+
 static int any_failed(int failed) {
   long x[1] = {failed}, work[1];
   gihigh(x, 1, work);
@@ -497,9 +511,11 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
   ctx.sim = sim.active ? &sim : NULL;
   double sum[4] = {0, 0, 0, 0};
   int status = 0;
-  /* a failure node 0 found after the frame's last collective (--check, --png): it ends the run at
-   * the next frame's start, the one collective that frame begins with anyway */
+  /* a failure found after the frame's last collective (a stray message, a dump, node 0's --check
+   * or --png): it ends the run at the next frame's start, the one collective that frame begins
+   * with anyway */
   int carried_failure = 0;
+  int png_pending = 0; /* node 0: picture holds the last frame's PNG, not yet written */
   uint8_t background[3]; /* the scene's, as the gathered picture's bytes */
   image_background_rgb8(local.background, background);
   for (int f = first; f <= last; f++) {
@@ -518,6 +534,8 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
       status = 1;
       break;
     }
+    if (write_pending_png(&png_pending, png_name, picture, &settings, ropts->png_channels, program) != 0)
+      frame_failed = 1; /* node 0's: the next frame's start ends the run */
     double t0 = dclock();
     if (overlapped) {
       DpfsRenderUser u;
@@ -566,12 +584,13 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
         frame_failed = 1;
       }
     }
-    /* every message of the frame is taken by now: one still waiting is a stray */
+    /* every message of the frame is taken by now (the gather's maximum brought every node past
+     * it): one still waiting is a stray. The nodes agree on it at the next frame's start, before
+     * any node sends again, or after the last frame. */
     int stray = compose_leftover_check(f, err, sizeof err) != 0;
-    if (stray) fprintf(stderr, "%s: %s\n", program, err);
-    if (any_failed(stray | frame_failed)) {
-      status = 1;
-      break;
+    if (stray) {
+      fprintf(stderr, "%s: %s\n", program, err);
+      frame_failed = 1;
     }
     double* fm = frame_max + 4 * (f - first);
     fm[0] = m[0];
@@ -626,18 +645,17 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
         }
       }
       if (picture && !frame_failed) {
+        /* written once every node has agreed that the frame went well (write_pending_png) */
         options_png_name(ropts->png_pattern, f, png_name, sizeof png_name, &png_numbered, err, sizeof err);
         image_rgb_to_channels(gathered, (int64_t)settings.width * settings.height, ropts->png_channels, picture);
-        if (image_write_png(png_name, picture, settings.width, settings.height, ropts->png_channels, err,
-                            sizeof err) != 0) {
-          fprintf(stderr, "%s: %s\n", program, err);
-          frame_failed = 1;
-        }
+        png_pending = 1;
       }
     }
     carried_failure = frame_failed;
   }
   if (status == 0 && any_failed(carried_failure)) status = 1;
+  if (status == 0 && write_pending_png(&png_pending, png_name, picture, &settings, ropts->png_channels, program) != 0)
+    status = 1; /* node 0's: the run's last agreement below ends it */
   /* Simulated, all nodes share one process and must report its one peak: every node reads it
    * before any node sends its records (the copies of messages in flight would raise it), so the
    * collection waits for a barrier. Node 0's records are resident from the start (memset above). */
