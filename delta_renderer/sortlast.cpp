@@ -316,7 +316,6 @@ static int leave(int status) {
   return status;
 }
 
-/* Every node learns whether any node failed. */
 /* Node 0 writes a frame's PNG only after the next agreement of every node (the next frame's
  * start, or the run's end), so that a run that fails in a frame leaves no picture of it. */
 static int write_pending_png(int* pending, const char* name, const uint8_t* picture, const RenderSettings* settings,
@@ -331,6 +330,7 @@ static int write_pending_png(int* pending, const char* name, const uint8_t* pict
   return 0;
 }
 
+/* Every node learns whether any node failed. */
 static int any_failed(int failed) {
   long x[1] = {failed}, work[1];
   gihigh(x, 1, work);
@@ -534,8 +534,6 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
       status = 1;
       break;
     }
-    if (write_pending_png(&png_pending, png_name, picture, &settings, ropts->png_channels, program) != 0)
-      frame_failed = 1; /* node 0's: the next frame's start ends the run */
     double t0 = dclock();
     if (overlapped) {
       DpfsRenderUser u;
@@ -573,6 +571,10 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
     const uint8_t* gathered = gather_to_node0(&gather, &ctx.map, me, zbuf.pixels, background);
     double g = dclock() - g0, gmax[1] = {g}, gwork[1];
     gdhigh(gmax, 1, gwork);
+    /* the previous frame's picture, which this frame's start agreed on, written outside the
+     * timed part as before */
+    if (write_pending_png(&png_pending, png_name, picture, &settings, ropts->png_channels, program) != 0)
+      frame_failed = 1; /* node 0's: the next frame's start ends the run */
     if (so->dump_dir[0]) {
       /* the sub-image as it stood before composition, drawn again apart and untimed */
       RenderStats ds;
