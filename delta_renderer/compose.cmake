@@ -8,6 +8,7 @@ add_library(delta_compose STATIC
   ${DELTA_COMPOSE_DIR}/region_map.cpp
   ${DELTA_COMPOSE_DIR}/bbox.cpp
   ${DELTA_COMPOSE_DIR}/pixel_queue.cpp
+  ${DELTA_COMPOSE_DIR}/sparse_buffer.cpp
   ${DELTA_COMPOSE_DIR}/compose_bs.cpp
   ${DELTA_COMPOSE_DIR}/compose_pp.cpp
   ${DELTA_COMPOSE_DIR}/compose_ppb.cpp

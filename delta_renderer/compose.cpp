@@ -2,6 +2,7 @@
  * bounded buffers every scheme uses, the per-frame entry point and the serial reference. */
 #include "compose.h"
 #include "sim_cost.h"
+#include "sparse_buffer.h"
 #include "../nx_shim/nx.h"
 
 #include <stdio.h>
@@ -155,7 +156,8 @@ int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, 
     for (int j = 0; j < opt->cols; j++)
       if (j != ctx->my_col)
         store += pixel_queue_bytes(ctx->map.node_sets[ctx->my_row * opt->cols + j].pixels, chunk, layout);
-    ctx->queue_store = (unsigned char*)malloc((size_t)(store > 0 ? store : 1));
+    ctx->queue_store_bytes = store > 0 ? store : 1;
+    ctx->queue_store = (unsigned char*)sparse_buffer_alloc((size_t)ctx->queue_store_bytes);
     ctx->queue_phase1 = (PixelQueue*)calloc((size_t)opt->rows, sizeof(PixelQueue));
     ctx->queue_phase2 = (PixelQueue*)calloc((size_t)opt->cols, sizeof(PixelQueue));
     if (!ctx->queue_store || !ctx->queue_phase1 || !ctx->queue_phase2) goto oom;
@@ -217,7 +219,7 @@ void compose_free(ComposeContext* ctx) {
   free(ctx->send_pixels);
   free(ctx->part_boxes);
   for (int k = 0; k < 2; k++) pmb_free(&ctx->msg_recv[k]);
-  free(ctx->queue_store);
+  sparse_buffer_free(ctx->queue_store, (size_t)ctx->queue_store_bytes);
   free(ctx->queue_phase1);
   free(ctx->queue_phase2);
   for (int b = 0; b < DPFS_RING; b++) {

@@ -126,6 +126,7 @@ struct ComposeContext {
   int64_t portion_capacity;     /* pixels in each of those */
   BBox* part_boxes;             /* PPB: bounding box per final part (num_nodes) */
   unsigned char* queue_store;   /* DPF: room for every active-pixel queue, sized once */
+  int64_t queue_store_bytes;    /* its size (a sparse_buffer) */
   PixelQueue* queue_phase1;     /* DPF: one per mesh row (to the node of this column there) */
   PixelQueue* queue_phase2;     /* DPF: one per mesh column (to the node of this row there) */
   PixelMsgBuffer msg_recv[2];   /* DPF and DPFS: incoming */

@@ -1,5 +1,6 @@
 /* pixel_queue.cpp: fixed-capacity active-pixel messages (§4.5, §4.7). */
 #include "pixel_queue.h"
+#include "sparse_buffer.h"
 #include "../nx_shim/nx.h"
 
 #include <stdio.h>
@@ -15,14 +16,14 @@ int pmb_alloc_layout(PixelMsgBuffer* b, int32_t capacity_bytes, int layout) {
   b->pixel_bytes = pb;
   b->max_count = (int32_t)((capacity_bytes - (int32_t)sizeof(PixelMsgHeader)) / pb);
   b->capacity = (int32_t)(sizeof(PixelMsgHeader) + (size_t)b->max_count * (size_t)pb);
-  b->bytes = (unsigned char*)malloc((size_t)b->capacity);
+  b->bytes = (unsigned char*)sparse_buffer_alloc((size_t)b->capacity);
   if (!b->bytes) return -1;
   pmb_reset(b);
   return 0;
 }
 
 void pmb_free(PixelMsgBuffer* b) {
-  free(b->bytes);
+  sparse_buffer_free(b->bytes, (size_t)b->capacity);
   memset(b, 0, sizeof *b);
 }
 
