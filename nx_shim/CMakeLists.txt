@@ -18,6 +18,12 @@ endif()
 # the ping-pong benchmark (bench/): shim against raw MPI, or the simulated Delta against alpha + beta L
 add_executable(nx_pingpong${DELTA_SUFFIX} ${PROJECT_SOURCE_DIR}/bench/nx_pingpong.cpp)
 target_link_libraries(nx_pingpong${DELTA_SUFFIX} nx)
+# host time per message (bench/): on the simulated Delta, the simulator's own cost per message
+add_executable(nx_hostcost${DELTA_SUFFIX} ${PROJECT_SOURCE_DIR}/bench/nx_hostcost.cpp)
+target_link_libraries(nx_hostcost${DELTA_SUFFIX} nx)
+if(DELTA_SMPI)
+  target_compile_definitions(nx_hostcost${DELTA_SUFFIX} PRIVATE NX_SMPI=1)
+endif()
 
 if(DELTA_SMPI AND NOT DELTA_BUILD_TESTS)
   # the SMPI twins of the NX test programs, run by the default build's smpirun tests

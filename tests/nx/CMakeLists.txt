@@ -54,6 +54,9 @@ endforeach()
 foreach(np 2 3)
   delta_add_mpi_test(NAME nx.smoke.np${np} NP ${np} TIMEOUT 60 COMMAND $<TARGET_FILE:nx_smoke>)
 endforeach()
+# the host-cost benchmark (bench/nx_hostcost.cpp): every message it times arrives intact
+delta_add_mpi_test(NAME nx.hostcost.np3 NP 3 TIMEOUT 60 COMMAND $<TARGET_FILE:nx_hostcost> --rounds 20)
+set_tests_properties(nx.hostcost.np3 PROPERTIES PASS_REGULAR_EXPRESSION "nx_hostcost: 0 rounds with a wrong message")
 # types above a (pretended) small MPI_TAG_UB take the header path
 delta_add_mpi_test(NAME nx.big_types.tag_limit NP 3 TIMEOUT 60
                    COMMAND -x NX_TAG_LIMIT=300 $<TARGET_FILE:nx_conformance>)
@@ -158,6 +161,12 @@ if(DELTA_HAVE_SMPI)
                         COMMAND ${DELTA_SMPI_BIN_DIR}/nx_shim/nx_pingpong_smpi --check --contention)
     set_tests_properties(nx.smpi.model.${mesh} PROPERTIES PASS_REGULAR_EXPRESSION "model check: passed")
   endforeach()
+  # the host-cost benchmark (bench/nx_hostcost.cpp) runs and every message it times arrives intact
+  delta_add_smpi_test(NAME nx.smpi.hostcost.np16 NP 16 TIMEOUT 120
+                      PLATFORM ${DELTA_PLATFORM_DIR}/delta_4x4.xml
+                      COMMAND ${DELTA_SMPI_BIN_DIR}/nx_shim/nx_hostcost_smpi --rounds 20)
+  set_tests_properties(nx.smpi.hostcost.np16 PROPERTIES
+                       PASS_REGULAR_EXPRESSION "nx_hostcost: 0 rounds with a wrong message")
   # bad use under SMPI ends the simulation with a non-zero status and the message
   add_test(NAME nx.smpi.bad.eqmsglong
            COMMAND ${NX_EXPECT_FAILURE} "EQMSGLONG: message of type 77 from node 0"
