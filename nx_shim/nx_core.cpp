@@ -64,21 +64,25 @@ static void nx_on_exit(int status, void*) {
 /* NX delivered a message into the receiver's system buffers whether or not a receive was posted,
  * so a sender never waited for its receiver to look. Open MPI's shared-memory transport sends
  * eagerly only up to 4,096 bytes including its own header: the paper's 4 KB DPFS buffers (4,092
- * bytes) each wait for the receiver to match them. NX_EAGER_BYTES=N (1 to 32768) raises that
- * limit to N unless the user set it (mpirun --mca btl_vader_eager_limit / the environment); MCA
- * parameters are read from the environment when MPI starts. Not the default: a receiver then holds
- * every message that arrives before its receive, beyond the memory bound of docs/HARDENING.md.
- * docs/NX.md, "Eager sends". */
+ * bytes) would each wait for the receiver to match them. So the shim raises that limit to
+ * NX_DEFAULT_EAGER_BYTES, room for a 4 KB NX message and Open MPI's header, or to
+ * NX_EAGER_BYTES=N (1 to 32768); NX_EAGER_BYTES=0 keeps Open MPI's own. A limit the user set
+ * (mpirun --mca btl_vader_eager_limit / the environment) is kept; MCA parameters are read from
+ * the environment when MPI starts. A receiver then holds the small messages that arrive before
+ * its receive, as NX's system buffers did (docs/HARDENING.md counts them). docs/NX.md, "Eager
+ * sends". */
+#define NX_DEFAULT_EAGER_BYTES 4160
 static void nx_model_system_buffers(void) {
   const char* bytes = getenv("NX_EAGER_BYTES");
   char value[32];
-  if (!bytes || !*bytes)
-    return;
-  char* end = 0;
-  long n = strtol(bytes, &end, 10);
-  if (*end != '\0' || n < 0 || n > 32768) {
-    fprintf(stderr, "nx: NX_EAGER_BYTES='%s' is not a byte count from 0 to 32768\n", bytes);
-    exit(2);
+  long n = NX_DEFAULT_EAGER_BYTES;
+  if (bytes && *bytes) {
+    char* end = 0;
+    n = strtol(bytes, &end, 10);
+    if (*end != '\0' || n < 0 || n > 32768) {
+      fprintf(stderr, "nx: NX_EAGER_BYTES='%s' is not a byte count from 0 to 32768\n", bytes);
+      exit(2);
+    }
   }
   if (n == 0)
     return; /* 0: Open MPI's own limit */

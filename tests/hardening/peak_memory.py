@@ -9,7 +9,8 @@ program and MPI cost before any data) and RUN.
 distributes it). --shared: the nodes share one process (SMPI), so each reported figure is the
 whole process's peak and only the sums over nodes can be checked.
 
-Per node, data(n) = 48 T(n) + 8 Z + 4 Z + runs + gather + scheme buffers [+ node 0's]; the check
+Per node, data(n) = 48 T(n) + 8 Z + 4 Z + runs + gather + scheme buffers + eager messages
+[+ node 0's]; the check
 is  base - slack + 48 T(n) + 8 Z <= peak(n) <= base + data(n) + slack: the triangles and the
 Z-buffer are written whole, so they are resident on top of what the tiny run had; the other
 buffers may be only partly touched. (base: the tiny run's smallest peak for the lower bound, its
@@ -26,6 +27,8 @@ TRIANGLE = 48              # bytes of a triangle (.tri record = struct Triangle)
 PIXEL = 8                  # bytes of a pixel: float z + RGBA8 (section 4.3)
 QUEUED = 12                # bytes of an active pixel in a message (pixel_queue.h)
 DPF_MESSAGE = 1 << 20      # COMPOSE_DEFAULT_MESSAGE_BYTES: a DPF/DPFL receive buffer
+EAGER = 4160 + 128         # nx_core.cpp's NX_DEFAULT_EAGER_BYTES, with the transport's fragment
+                           # bookkeeping: what one small message holds until it is received
 
 def compose_h_define(name):
     """A #define of compose.h, read from the source so that the bound follows the code."""
@@ -41,7 +44,7 @@ LARGE_GROUP = 2000         # distribute.h: triangles per large group
 RECORD = 1024              # a NodeFrameRecord of the report, rounded up
 
 
-def data_bytes(rep, node, triangles, generated):
+def data_bytes(rep, node, triangles, generated, shared=False):
     r, c = rep["mesh"]
     n = rep["nodes"]
     z = rep["width"] * rep["height"]
@@ -70,6 +73,13 @@ def data_bytes(rep, node, triangles, generated):
         raise SystemExit("peak_memory.py: unknown scheme %r" % scheme)
     frames = len(rep["frames"])
     d += frames * RECORD + frames * 8 * 4           # report: the node's own records, frame maxima
+    if not shared:
+        # eager messages under Open MPI (NX's system buffers, docs/NX.md): a small message waits in
+        # the transport's buffers until its receiver takes it; at most a frame's messages to and
+        # from the node at once (a frame's first message leaves only after every node entered the
+        # frame's barrier). SMPI's copies of messages in flight are the simulator's, outside it.
+        d += EAGER * max(sum(f["nodes"][node]["messages_sent"]) + sum(f["nodes"][node]["messages_received"])
+                         for f in rep["frames"])
     if node == 0:
         d += 3 * TRIANGLE * LARGE_GROUP + 40 * n     # distribution: raw and two packed groups
         d += frames * (n + 1) * RECORD               # the report's records, one node's as received
@@ -103,7 +113,7 @@ def main(argv):
             print("  the nodes report different peaks in one process: %s" % sorted(set(peaks))[:4])
             ok = False
         low = base_peaks[0] - SLACK + sum(TRIANGLE * t + PIXEL * z for t in tris)
-        high = base_peaks[0] + sum(data_bytes(rep, k, tris[k], generated) for k in range(nodes)) + SLACK
+        high = base_peaks[0] + sum(data_bytes(rep, k, tris[k], generated, True) for k in range(nodes)) + SLACK
         print("  process peak %.1f MiB; resident at least %.1f MiB; formula at most %.1f MiB (base %.1f)" %
               (peaks[0] / 2**20, low / 2**20, high / 2**20, base_peaks[0] / 2**20))
         ok = ok and low <= peaks[0] <= high

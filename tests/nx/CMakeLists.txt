@@ -11,13 +11,14 @@ endif()
 
 set(NX_EXPECT_FAILURE ${CMAKE_CURRENT_SOURCE_DIR}/expect_failure.sh)
 
-# ---- the eager limit the shim gives Open MPI with NX_EAGER_BYTES (NX's system buffers; docs/NX.md,
-# "Eager sends"): Open MPI's own 4096 by default and with NX_EAGER_BYTES=0, the chosen one
-# otherwise, and the user's --mca kept over it
+# ---- the eager limit the shim gives Open MPI (NX's system buffers; docs/NX.md, "Eager sends"):
+# room for a 4 KB NX message by default, Open MPI's own 4096 with NX_EAGER_BYTES=0, the chosen
+# one with NX_EAGER_BYTES=N, and the user's --mca kept over either
 add_executable(nx_eager nx_eager.c)
 target_link_libraries(nx_eager nx)
-foreach(case default:4096: zero:4096:-x|NX_EAGER_BYTES=0 chosen:16384:-x|NX_EAGER_BYTES=16384
-             user_mca:2048:-x|NX_EAGER_BYTES=16384|--mca|btl_vader_eager_limit|2048)
+foreach(case default:4160: zero:4096:-x|NX_EAGER_BYTES=0 chosen:16384:-x|NX_EAGER_BYTES=16384
+             user_mca:2048:-x|NX_EAGER_BYTES=16384|--mca|btl_vader_eager_limit|2048
+             user_mca_default:2048:--mca|btl_vader_eager_limit|2048)
   string(REPLACE ":" ";" case "${case}")
   list(GET case 0 name)
   list(GET case 1 bytes)
