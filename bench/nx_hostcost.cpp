@@ -11,8 +11,8 @@
  *             first, as PP's steps do), L = 8 B, 4 KiB (a DPFS buffer), 128 KiB (a PP
  *             column step's portion at 16 rows);
  *   gihigh    one 1-integer maximum over all nodes (the frame driver runs three a frame),
- *             counted as the 2 log2 N messages per node of recursive doubling on the Delta
- *             platform (N log2 N in all for a power of two N).
+ *             counted as the log2 N messages each node sends in recursive doubling on the
+ *             Delta platform (N log2 N in all for a power of two N).
  * Host time is the wall clock of the process (not the simulated clock, which dclock gives), read
  * around the rounds on node 0 after a gsync. Every message and maximum is checked: a wrong one
  * makes the exit status 1.

@@ -20,7 +20,7 @@ static int is_mapped(size_t bytes) { return SPARSE_BUFFER_MAPPED && bytes >= SPA
 
 void* sparse_buffer_alloc(size_t bytes) {
   if (bytes == 0) bytes = 1;
-  if (!is_mapped(bytes)) return calloc(1, bytes);
+  if (!is_mapped(bytes)) return malloc(bytes);
   void* p = mmap(NULL, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   return p == MAP_FAILED ? NULL : p;
 }

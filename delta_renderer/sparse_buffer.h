@@ -11,7 +11,8 @@
 /* from this size on a buffer has pages of its own; smaller ones come from malloc */
 #define SPARSE_BUFFER_MIN_BYTES (256 * 1024)
 
-/* zero-filled; NULL when out of memory. Free with the same byte count. */
+/* NULL when out of memory; the contents are undefined, as malloc's. Free with the same byte
+ * count. */
 void* sparse_buffer_alloc(size_t bytes);
 void sparse_buffer_free(void* buffer, size_t bytes);
 

@@ -27,19 +27,20 @@ TRIANGLE = 48              # bytes of a triangle (.tri record = struct Triangle)
 PIXEL = 8                  # bytes of a pixel: float z + RGBA8 (section 4.3)
 QUEUED = 12                # bytes of an active pixel in a message (pixel_queue.h)
 DPF_MESSAGE = 1 << 20      # COMPOSE_DEFAULT_MESSAGE_BYTES: a DPF/DPFL receive buffer
-EAGER = 4160 + 128         # nx_core.cpp's NX_DEFAULT_EAGER_BYTES, with the transport's fragment
-                           # bookkeeping: what one small message holds until it is received
 
-def compose_h_define(name):
-    """A #define of compose.h, read from the source so that the bound follows the code."""
-    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "delta_renderer", "compose.h")
+def source_define(relpath, name):
+    """A #define of the project's source, read from it so that the bound follows the code."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", relpath)
     m = re.search(r"^#define %s (\d+)" % name, open(path).read(), re.M)
     if not m:
         sys.exit("peak_memory.py: no #define %s in %s" % (name, path))
     return int(m.group(1))
 
 
-DPFS_RING = compose_h_define("DPFS_RING")  # buffers per DPFS destination, allocated on demand
+DPFS_RING = source_define("delta_renderer/compose.h", "DPFS_RING")  # buffers per DPFS destination, allocated on demand
+# what one small message holds until it is received: the shim's eager limit (NX_EAGER_BYTES unset)
+# with the transport's fragment bookkeeping
+EAGER = source_define("nx_shim/nx_core.cpp", "NX_DEFAULT_EAGER_BYTES") + 128
 LARGE_GROUP = 2000         # distribute.h: triangles per large group
 RECORD = 1024              # a NodeFrameRecord of the report, rounded up
 
