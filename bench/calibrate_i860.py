@@ -1,10 +1,10 @@
 #!/usr/bin/env python3
 """calibrate_i860.py: fit the two factors of the simulated Delta's i860 cost model
-(delta_renderer/sim_cost.h, docs/COST_MODEL.md) on the two published calibration cells, and
-write them as delta_renderer/sim_cost_calibration.h.
+(delta_renderer/sim/sim_cost.h, docs/COST_MODEL.md) on the two published calibration cells, and
+write them as delta_renderer/sim/sim_cost_calibration.h.
 
     python3 bench/calibrate_i860.py --claims bench/paper_claims.json --build BUILD \\
-        [--out delta_renderer/sim_cost_calibration.h] [--tolerance 1e-4] [--keep DIR]
+        [--out delta_renderer/sim/sim_cost_calibration.h] [--tolerance 1e-4] [--keep DIR]
 
 From the claims file only the "calibration" object is read (each cell: scene, scheme, nodes,
 field "rend", seconds); nothing else in it can change the result. Each cell is run on the
@@ -117,12 +117,12 @@ def main():
     ap = argparse.ArgumentParser(description="Fit the i860 cost model on the two calibration cells.")
     ap.add_argument("--claims", required=True, help="bench/paper_claims.json (only its calibration is read)")
     ap.add_argument("--build", required=True, help="a build directory with the SMPI twins (BUILD/smpi)")
-    ap.add_argument("--out", default=None, help="the header to write (default delta_renderer/sim_cost_calibration.h)")
+    ap.add_argument("--out", default=None, help="the header to write (default delta_renderer/sim/sim_cost_calibration.h)")
     ap.add_argument("--tolerance", type=float, default=1e-4, help="relative error allowed on each cell (1e-4)")
     ap.add_argument("--keep", default=None, help="keep the runs' reports in this folder")
     args = ap.parse_args()
     root = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-    out = args.out or os.path.join(root, "delta_renderer", "sim_cost_calibration.h")
+    out = args.out or os.path.join(root, "delta_renderer", "sim", "sim_cost_calibration.h")
     cells = read_cells(args.claims)
     targets = [c["seconds"] for c in cells]
     work = args.keep or tempfile.mkdtemp(prefix="calibrate_i860.")

@@ -4,7 +4,7 @@ if(NOT TARGET delta_accuracy_core)
   return()
 endif()
 add_executable(accuracy_tests accuracy_tests.cpp)
-target_link_libraries(accuracy_tests PRIVATE delta_accuracy_core spd)
+target_link_libraries(accuracy_tests PRIVATE delta_accuracy_core delta_sortlast_core spd)
 
 foreach(c ratio_1.1 ratio_1e1 ratio_1e3 ratio_1e5 ratio_1e7 translate_1e4 translate_1e4_ratio_1e7
           translate_1e6 translate_1e6_ratio_1e7 tiny_1e-6 tiny_1e-6_ratio_1e7 huge_1e6 huge_1e6_ratio_1e7)

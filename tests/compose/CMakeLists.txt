@@ -18,7 +18,7 @@ endforeach()
 delta_add_mpi_test(NAME compose.contract.big.np4 NP 4 TIMEOUT 150 COMMAND $<TARGET_FILE:compose_contract> --big)
 
 add_executable(compose_distribute_test distribute_test.cpp)
-target_link_libraries(compose_distribute_test PRIVATE delta_compose spd)
+target_link_libraries(compose_distribute_test PRIVATE delta_sortlast_core spd)
 foreach(np 1 3 4)
   delta_add_mpi_test(NAME compose.distribute.np${np} NP ${np} TIMEOUT 90
                      COMMAND $<TARGET_FILE:compose_distribute_test> ${CMAKE_CURRENT_BINARY_DIR})

@@ -37,7 +37,7 @@ def source_define(relpath, name):
     return int(m.group(1))
 
 
-DPFS_RING = source_define("delta_renderer/compose.h", "DPFS_RING")  # buffers per DPFS destination, allocated on demand
+DPFS_RING = source_define("delta_renderer/compose/compose.h", "DPFS_RING")  # buffers per DPFS destination, allocated on demand
 # what one small message holds until it is received: the shim's eager limit (NX_EAGER_BYTES unset)
 # with the transport's fragment bookkeeping
 EAGER = source_define("nx_shim/nx_core.cpp", "NX_DEFAULT_EAGER_BYTES") + 128

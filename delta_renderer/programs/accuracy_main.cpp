@@ -22,7 +22,7 @@
 
 #include "accuracy_extremes.h"
 #include "accuracy_render.h"
-#include "../spd_tools/spd_generators.h"
+#include "spd_generators.h"
 
 #define MAX_SCENES 8
 #define MAX_FRAMES 20

@@ -1,8 +1,8 @@
 /* gather.cpp: §5 (end), the composed parts to node 0 along x then y, as 24-bit colour. */
 #include "gather.h"
-#include "msg_types.h"
+#include "compose_msg_types.h"
 #include "pixel_queue.h"
-#include "../nx_shim/nx.h"
+#include "nx.h"
 
 #include <stdio.h>
 #include <stdlib.h>

@@ -20,6 +20,7 @@
 
 #include "nx.h"
 #include "options.h"
+#include "image_io.h"
 #include "render.h"
 #include "scene_load.h"
 #include "sortlast.h"

@@ -5,7 +5,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "render.h"
+#include "image_io.h"
 
 static void usage(FILE* f) {
   fprintf(f,

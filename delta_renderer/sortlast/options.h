@@ -43,9 +43,9 @@ void options_describe_trades(const RenderSettings* settings, char* out, size_t o
 int options_need_configurable(const RenderSettings* settings);
 
 /* The wire layout of an active pixel (pixel.h's PixelWireLayout) for the depth the settings
- * compare: the 9- and 8-byte layouts for --depth 24 and 16, else the paper's 12 bytes.
- * options_parse also makes it compose_options_default's (compose.h), so that DPF, DPFL, DPFS
- * and DPFSL on N nodes send the quantised depth in fewer bytes. */
+ * compare: the 9- and 8-byte layouts for --depth 24 and 16, else the paper's 12 bytes. The N-node
+ * driver composes with it, so that DPF, DPFL, DPFS and DPFSL send the quantised depth in fewer
+ * bytes. */
 int options_pixel_layout(const RenderSettings* settings);
 
 /* Check a --png pattern: at most one integer conversion (%d, %02d, %i, ...) and otherwise only

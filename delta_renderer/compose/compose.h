@@ -27,6 +27,7 @@
 #include "region_map.h"
 #include "bbox.h"
 #include "pixel_queue.h"
+#include "compose_fatal.h"
 
 enum ComposeScheme {
   SCHEME_BS = 0, /* §4.1 binary swap */
@@ -64,11 +65,6 @@ struct ComposeOptions {
                            at most 2^24 pixels */
 };
 
-/* The layout that compose_options_default starts from: delta_render's options_parse sets it
- * from --depth (options_pixel_layout), so the N-node driver composes the depth it renders
- * without being told. PIXEL_WIRE_F32 (the paper's) unless a run asked for a quantised depth. */
-inline int compose_default_pixel_layout = PIXEL_WIRE_F32;
-
 void compose_options_default(ComposeOptions* opt);
 
 /* Phases of the counters: phase 1 = y (columns; BS: all its stages), phase 2 = x (rows). */
@@ -104,6 +100,13 @@ void compose_counters_add(ComposeCounters* total, const ComposeCounters* part);
  * is full or DPFS_MAX_IN_FLIGHT sends are out (the NX id table holds 4,096). */
 #define DPFS_RING 256
 #define DPFS_MAX_IN_FLIGHT 2048
+/* DPFS: the frame in progress (compose_dpfs_frame) */
+struct DpfsFrameState {
+  pixel_t* zbuf;
+  long rmid[2];   /* posted A- and B-type receives, -1 when no more are expected */
+  int lasts[2];   /* last messages received of each type */
+  int expect[2];  /* r - 1 and c - 1 */
+};
 struct DpfsOutBuffer {
   PixelMsgBuffer buf[DPFS_RING];
   long mid[DPFS_RING];  /* isend of buf[k], or -1 */
@@ -112,11 +115,19 @@ struct DpfsOutBuffer {
   long node;            /* destination */
 };
 
-struct SimCharge; /* sim_cost.h */
+/* A cost model's hook (the simulated Delta's: sim/sim_cost.h). The schemes call it with
+ * COMPOSE_COST_CHARGE where time must have passed before the next NX call (after they compose or
+ * pack, before a message leaves or a wait starts), so that the counts gained since the last call
+ * are charged at the right simulated moment; compose_frame_split calls it with
+ * COMPOSE_COST_COUNTERS_CLEARED when it clears the counters. NULL on real runs: the composition
+ * knows nothing of any cost model. */
+enum ComposeCostEvent { COMPOSE_COST_CHARGE = 0, COMPOSE_COST_COUNTERS_CLEARED = 1 };
+typedef void (*ComposeCostHook)(void* user, int event);
 
 struct ComposeContext {
   ComposeOptions opt;
-  SimCharge* sim;               /* the simulated Delta's cost model, or NULL (sim_cost.h) */
+  ComposeCostHook cost_hook;    /* installed by the driver after compose_init, or NULL */
+  void* cost_user;
   int num_nodes, my_node, my_row, my_col;
   RegionMap map;                /* final regions (compose_scheme_layout) */
   int64_t screen_pixels;
@@ -125,6 +136,8 @@ struct ComposeContext {
   pixel_t* send_pixels;         /* PPB: one outgoing packed portion */
   int64_t portion_capacity;     /* pixels in each of those */
   BBox* part_boxes;             /* PPB: bounding box per final part (num_nodes) */
+  long* ring_nodes;             /* PP/PPB: the nodes of the pipeline running (max(rows, cols)) */
+  BBox* ring_boxes;             /* PPB: the current box of each portion of that pipeline */
   unsigned char* queue_store;   /* DPF: room for every active-pixel queue, sized once */
   int64_t queue_store_bytes;    /* its size (a sparse_buffer) */
   PixelQueue* queue_phase1;     /* DPF: one per mesh row (to the node of this column there) */
@@ -136,6 +149,7 @@ struct ComposeContext {
   DpfsOutBuffer** dpfs_route;   /* DPFS: per node, the buffer its pixels go into (NULL: this one) */
   uint8_t* dpfs_route_phase;    /* DPFS: per node, 0 (A-type, y) or 1 (B-type, x) */
   int dpfs_in_flight;           /* DPFS: sends not yet reaped, all destinations */
+  DpfsFrameState dpfs;          /* DPFS: this frame's receives */
   int32_t* node_row;            /* per node, its mesh row and column (no division per pixel) */
   int32_t* node_col;
   uint32_t* audit_stamp;        /* audit: per pixel, the last (frame, phase) it was sent in */
@@ -176,6 +190,10 @@ typedef void (*ComposeRenderChunk)(void* user, int64_t first, int64_t count, pix
 void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
                         ComposeRenderChunk render_chunk, void* user, double* rend_end);
 void compose_dpfs_emit(ComposeContext* ctx, uint32_t pixel_index, pixel_t key);
+
+static inline void compose_charge(ComposeContext* ctx) {
+  if (ctx->cost_hook) ctx->cost_hook(ctx->cost_user, COMPOSE_COST_CHARGE);
+}
 
 /* The serial reference: out = the pixel-wise minimum of count sub-images. */
 void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels);

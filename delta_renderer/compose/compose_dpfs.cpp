@@ -17,9 +17,8 @@
  * only in the first loop, between chunks of triangles.
  */
 #include "compose.h"
-#include "msg_types.h"
-#include "sim_cost.h"
-#include "../nx_shim/nx.h"
+#include "compose_msg_types.h"
+#include "nx.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -27,18 +26,10 @@
 #define DPFS_RECV_A 0
 #define DPFS_RECV_B 1
 
-struct DpfsState {
-  pixel_t* zbuf;
-  long rmid[2];   /* posted A- and B-type receives, -1 when no more are expected */
-  int lasts[2];   /* last messages received of each type */
-  int expect[2];  /* r - 1 and c - 1 */
-};
-
-static DpfsState dpfs_state; /* one frame at a time per process */
 
 static void dpfs_post(ComposeContext* ctx, int kind) {
   PixelMsgBuffer* b = &ctx->msg_recv[kind];
-  dpfs_state.rmid[kind] = irecv(kind == DPFS_RECV_A ? MSG_DPFS_A : MSG_DPFS_B, b->bytes, b->capacity);
+  ctx->dpfs.rmid[kind] = irecv(kind == DPFS_RECV_A ? MSG_DPFS_A : MSG_DPFS_B, b->bytes, b->capacity);
 }
 
 /* Waits for the oldest buffer in flight to o. */
@@ -56,7 +47,7 @@ static void dpfs_send(ComposeContext* ctx, DpfsOutBuffer* o, int phase, int last
   if (last) pmb_header(b)->flags |= PIXEL_MSG_LAST;
   long bytes = pmb_message_bytes(b);
   pixel_wire_check_exact(b->inexact, b->layout, phase == 0 ? MSG_DPFS_A : MSG_DPFS_B, o->node);
-  sim_charge(ctx->sim); /* what filled the buffer, before it leaves */
+  compose_charge(ctx); /* what filled the buffer, before it leaves */
   o->mid[o->fill] = isend(phase == 0 ? MSG_DPFS_A : MSG_DPFS_B, b->bytes, bytes, o->node, 0);
   ComposeCounters* c = &ctx->counters;
   c->messages_sent[phase]++;
@@ -70,9 +61,7 @@ static void dpfs_send(ComposeContext* ctx, DpfsOutBuffer* o, int phase, int last
    * message layer (a sched_yield under mpi_yield_when_idle) for every message */
   if (o->in_flight == DPFS_RING || ctx->dpfs_in_flight >= DPFS_MAX_IN_FLIGHT) dpfs_wait_oldest(ctx, o);
   if (!o->buf[o->fill].bytes && pmb_alloc_layout(&o->buf[o->fill], ctx->opt.buffer_bytes, ctx->opt.pixel_layout) != 0) {
-    fprintf(stderr, "compose: node %d: out of memory for a %d-byte DPFS buffer\n", ctx->my_node,
-                    ctx->opt.buffer_bytes);
-    exit(1);
+    compose_fatal(-1, -1, "out of memory for a %d-byte DPFS buffer", ctx->opt.buffer_bytes);
   }
   pmb_reset(&o->buf[o->fill]);
 }
@@ -82,7 +71,7 @@ PIXEL_WIRE_INLINE void dpfs_place(ComposeContext* ctx, int kind, const unsigned 
   ComposeCounters* c = &ctx->counters;
   const int pb = pixel_wire_bytes(layout);
   const int me = ctx->my_node;
-  pixel_t* zbuf = dpfs_state.zbuf;
+  pixel_t* zbuf = ctx->dpfs.zbuf;
   for (uint32_t k = 0; k < n; k++, p += pb) {
     uint32_t t;
     const pixel_t key = pixel_wire_get(p, layout, &t);
@@ -97,9 +86,9 @@ PIXEL_WIRE_INLINE void dpfs_place(ComposeContext* ctx, int kind, const unsigned 
       c->pixels_converted += layout != PIXEL_WIRE_F32;
       if (pmb_full(&o->buf[o->fill])) dpfs_send(ctx, o, 1, 0);
     } else {
-      fprintf(stderr, "compose: node %d got pixel %u (owner %d) in a %s-type message it cannot place\n",
-              me, t, owner, kind == DPFS_RECV_A ? "A" : "B");
-      exit(1);
+      compose_fatal(kind == DPFS_RECV_A ? MSG_DPFS_A : MSG_DPFS_B, infonode(),
+                    "pixel %u (owner %d) in a %s-type message this node cannot place", t, owner,
+                    kind == DPFS_RECV_A ? "A" : "B");
     }
   }
 }
@@ -121,10 +110,10 @@ static void dpfs_take(ComposeContext* ctx, int kind) {
     case PIXEL_WIRE_Q16: dpfs_place(ctx, kind, p, n, PIXEL_WIRE_Q16); break;
     default: dpfs_place(ctx, kind, p, n, PIXEL_WIRE_F32); break;
   }
-  sim_charge(ctx->sim); /* placing this message's pixels */
-  if (pmb_header(b)->flags & PIXEL_MSG_LAST) dpfs_state.lasts[kind]++;
-  if (dpfs_state.lasts[kind] < dpfs_state.expect[kind]) dpfs_post(ctx, kind);
-  else dpfs_state.rmid[kind] = -1;
+  compose_charge(ctx); /* placing this message's pixels */
+  if (pmb_header(b)->flags & PIXEL_MSG_LAST) ctx->dpfs.lasts[kind]++;
+  if (ctx->dpfs.lasts[kind] < ctx->dpfs.expect[kind]) dpfs_post(ctx, kind);
+  else ctx->dpfs.rmid[kind] = -1;
 }
 
 void compose_dpfs_emit(ComposeContext* ctx, uint32_t t, pixel_t key) {
@@ -147,11 +136,11 @@ void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
                         ComposeRenderChunk render_chunk, void* user, double* rend_end) {
   const int r = ctx->opt.rows, c = ctx->opt.cols;
   const int i = ctx->my_row, jc = ctx->my_col;
-  dpfs_state.zbuf = zbuf;
-  dpfs_state.expect[DPFS_RECV_A] = r - 1;
-  dpfs_state.expect[DPFS_RECV_B] = c - 1;
-  dpfs_state.lasts[0] = dpfs_state.lasts[1] = 0;
-  dpfs_state.rmid[0] = dpfs_state.rmid[1] = -1;
+  ctx->dpfs.zbuf = zbuf;
+  ctx->dpfs.expect[DPFS_RECV_A] = r - 1;
+  ctx->dpfs.expect[DPFS_RECV_B] = c - 1;
+  ctx->dpfs.lasts[0] = ctx->dpfs.lasts[1] = 0;
+  ctx->dpfs.rmid[0] = ctx->dpfs.rmid[1] = -1;
   ctx->dpfs_in_flight = 0;
   for (int k = 0; k < r; k++)
     if (k != i) pmb_reset(&ctx->dpfs_out_a[k].buf[ctx->dpfs_out_a[k].fill]);
@@ -165,32 +154,32 @@ void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
   for (int64_t first = 0; first < num_items; first += n) {
     int64_t count = num_items - first < n ? num_items - first : n;
     render_chunk(user, first, count, zbuf);
-    sim_charge(ctx->sim); /* the chunk's rendering (and its packing) */
+    compose_charge(ctx); /* the chunk's rendering (and its packing) */
     /* one msgdone per check, A and B in turn: a call that finds nothing costs a trip through
      * the message layer's progress engine */
     int kind = (int)(ctx->counters.polls++ & 1);
-    if (dpfs_state.rmid[kind] < 0) kind ^= 1;
-    while (dpfs_state.rmid[kind] >= 0 && msgdone(dpfs_state.rmid[kind])) dpfs_take(ctx, kind);
+    if (ctx->dpfs.rmid[kind] < 0) kind ^= 1;
+    while (ctx->dpfs.rmid[kind] >= 0 && msgdone(ctx->dpfs.rmid[kind])) dpfs_take(ctx, kind);
   }
-  sim_charge(ctx->sim); /* the last polls */
+  compose_charge(ctx); /* the last polls */
   *rend_end = dclock();
 
   /* flush the A-type buffers in the order of DPF's phase 1; second loop: until every last
    * A-type message is in (B-type ones that come meanwhile are taken too) */
   for (int j = 1; j < r; j++) dpfs_send(ctx, &ctx->dpfs_out_a[(i + j) % r], 0, 1);
-  while (dpfs_state.rmid[DPFS_RECV_A] >= 0) {
-    if (dpfs_state.rmid[DPFS_RECV_B] >= 0 && msgdone(dpfs_state.rmid[DPFS_RECV_B])) {
+  while (ctx->dpfs.rmid[DPFS_RECV_A] >= 0) {
+    if (ctx->dpfs.rmid[DPFS_RECV_B] >= 0 && msgdone(ctx->dpfs.rmid[DPFS_RECV_B])) {
       dpfs_take(ctx, DPFS_RECV_B);
       continue;
     }
-    msgwait(dpfs_state.rmid[DPFS_RECV_A]);
+    msgwait(ctx->dpfs.rmid[DPFS_RECV_A]);
     dpfs_take(ctx, DPFS_RECV_A);
   }
 
   /* flush the B-type buffers in the order of phase 2; third loop: until every last B-type */
   for (int j = 1; j < c; j++) dpfs_send(ctx, &ctx->dpfs_out_b[(jc + j) % c], 1, 1);
-  while (dpfs_state.rmid[DPFS_RECV_B] >= 0) {
-    msgwait(dpfs_state.rmid[DPFS_RECV_B]);
+  while (ctx->dpfs.rmid[DPFS_RECV_B] >= 0) {
+    msgwait(ctx->dpfs.rmid[DPFS_RECV_B]);
     dpfs_take(ctx, DPFS_RECV_B);
   }
 

@@ -5,7 +5,7 @@
 #include <string.h>
 
 #include "options.h"
-#include "compose.h" /* compose_default_pixel_layout (a header-only variable: no link to the composition) */
+#include "pixel.h" /* PixelWireLayout */
 
 void options_usage(FILE* f, const char* program) {
   fprintf(f,
@@ -325,7 +325,6 @@ int options_parse(int argc, char** argv, RenderOptions* opts, OptionHook hook, v
   /* RenderSettings::accurate means the reference, every trade off */
   opts->settings.accurate = t->subpixel_bits == 0 && !t->subpixel_discard && t->depth_format == ACC_DEPTH_DOUBLE &&
                             !t->depth_reversed && t->per_pixel_lighting && !t->float_transform && !t->eye_relative;
-  compose_default_pixel_layout = options_pixel_layout(&opts->settings);
   return 0;
 }
 

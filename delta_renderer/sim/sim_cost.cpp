@@ -2,7 +2,7 @@
  * docs/COST_MODEL.md justifies each weight). */
 #include "sim_cost.h"
 #include "sim_cost_calibration.h"
-#include "../nx_shim/nx_sim.h"
+#include "nx_sim.h"
 
 #include <string.h>
 
@@ -130,4 +130,10 @@ void sim_charge(SimCharge* s) {
     s->compose_seen = *c;
   }
   if (seconds > 0) nx_charge_seconds(seconds);
+}
+
+void sim_charge_compose_hook(void* user, int event) {
+  SimCharge* s = (SimCharge*)user;
+  if (event == COMPOSE_COST_COUNTERS_CLEARED) sim_charge_compose_cleared(s);
+  else sim_charge(s);
 }

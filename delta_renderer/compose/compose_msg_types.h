@@ -1,9 +1,9 @@
-/* msg_types.h: NX message types of the sort-last parts (distribution §3.1, composition §4,
- * gather §5). One block of 10,000 per purpose; the offset inside a block tells the step (or the
+/* compose_msg_types.h: NX message types of the composition (§4) and the gather (§5). One block
+ * of 10,000 per purpose (blocks 9 and up belong to the frame driver: sortlast_msg_types.h); the offset inside a block tells the step (or the
  * sending column/row where a receiver must tell senders apart). The nx_shim's and the
  * renderer's own types stay below 1,000,000; these are all ordinary NX types (< 2^30). */
-#ifndef DELTA_MSG_TYPES_H
-#define DELTA_MSG_TYPES_H
+#ifndef DELTA_COMPOSE_MSG_TYPES_H
+#define DELTA_COMPOSE_MSG_TYPES_H
 
 #define MSG_COMPOSE_BASE 1000000L
 #define MSG_BS_STAGE (MSG_COMPOSE_BASE + 0 * 10000L)       /* + stage */
@@ -15,9 +15,5 @@
 #define MSG_DPFS_B (MSG_COMPOSE_BASE + 6 * 10000L)         /* B-type: phase 2, along x */
 #define MSG_GATHER_X (MSG_COMPOSE_BASE + 7 * 10000L)       /* + sender's column */
 #define MSG_GATHER_Y (MSG_COMPOSE_BASE + 8 * 10000L)       /* + sender's row */
-#define MSG_DIST_HEADER (MSG_COMPOSE_BASE + 9 * 10000L)    /* scene header and triangle count */
-#define MSG_DIST_DATA (MSG_COMPOSE_BASE + 9 * 10000L + 1)  /* a small group of triangles */
-#define MSG_DIST_ABORT (MSG_COMPOSE_BASE + 9 * 10000L + 2) /* node 0 failed while reading */
-#define MSG_REPORT_RECORDS (MSG_COMPOSE_BASE + 10 * 10000L) /* a node's per-frame records, after the run */
 
 #endif

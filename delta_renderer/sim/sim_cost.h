@@ -20,7 +20,7 @@
  *
  * Mechanics: one SimCharge per node; the driver points it at the frame's RenderStats and the
  * ComposeContext's counters, and sim_charge() charges whatever they gained since its last call.
- * The schemes call sim_charge(ctx->sim) after they compose or pack, so a message leaves and a
+ * The schemes call the context's cost hook (sim_charge_compose_hook) after they compose or pack, so a message leaves and a
  * wait ends at the right simulated time. Under a real MPI the charge is inactive and computes
  * nothing.
  */
@@ -70,5 +70,7 @@ void sim_charge_frame(SimCharge* s, const RenderStats* render, const ComposeCoun
 void sim_charge_compose_cleared(SimCharge* s);
 /* Charges the counts gained since the last call to this node's simulated clock. */
 void sim_charge(SimCharge* s);
+/* The composition's cost hook (compose.h's ComposeCostHook); user is the SimCharge. */
+void sim_charge_compose_hook(void* user, int event);
 
 #endif

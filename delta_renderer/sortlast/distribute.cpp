@@ -1,9 +1,9 @@
 /* distribute.cpp: §3.1 group interleaving (and plain interleaving and grouping). */
 #include "distribute.h"
-#include "msg_types.h"
-#include "../nx_shim/nx.h"
-#include "../spd_tools/scene_load.h"
-#include "../spd_tools/tri_format.h"
+#include "sortlast_msg_types.h"
+#include "nx.h"
+#include "scene_load.h"
+#include "tri_format.h"
 
 #include <stdio.h>
 #include <stdlib.h>

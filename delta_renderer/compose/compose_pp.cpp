@@ -6,9 +6,8 @@
  * after the last step it holds portion i, the region region_map.h gives it. The portions of the
  * coherent layout are consecutive pixel indices, so each step sends straight from the Z-buffer. */
 #include "compose.h"
-#include "msg_types.h"
-#include "sim_cost.h"
-#include "../nx_shim/nx.h"
+#include "compose_msg_types.h"
+#include "nx.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -22,10 +21,8 @@ static void pp_ring(ComposeContext* ctx, pixel_t* zbuf, int ring, int my_pos, co
     const int k = ((my_pos - 1 - j) % ring + ring) % ring;
     const RunSet* out = &sets[cur];
     const RunSet* in = &sets[k];
-    if (out->count > 1 || in->count > 1) {
-      fprintf(stderr, "compose: PP needs consecutive portions (coherent regions)\n");
-      exit(1);
-    }
+    if (out->count > 1 || in->count > 1)
+      compose_fatal(-1, -1, "PP needs consecutive portions (coherent regions)");
     const long type = type_base + j;
     long rmid = irecv(type, ctx->recv_pixels, (long)(in->pixels * sizeof(pixel_t)));
     const pixel_t* src = out->count ? zbuf + runs[out->first].begin : zbuf;
@@ -45,7 +42,7 @@ static void pp_ring(ComposeContext* ctx, pixel_t* zbuf, int ring, int my_pos, co
     c->messages_received[phase]++;
     c->pixels_composed += in->pixels;
     c->bytes_unpacked += in->pixels * (int64_t)sizeof(pixel_t);
-    sim_charge(ctx->sim); /* the composition before the next step's send */
+    compose_charge(ctx); /* the composition before the next step's send */
     msgwait(smid);
     cur = k;
   }
@@ -53,12 +50,11 @@ static void pp_ring(ComposeContext* ctx, pixel_t* zbuf, int ring, int my_pos, co
 
 void compose_pp(ComposeContext* ctx, pixel_t* zbuf) {
   const int r = ctx->opt.rows, c = ctx->opt.cols;
-  static long column_nodes[COMPOSE_MAX_NODES];
-  for (int i = 0; i < r; i++) column_nodes[i] = (long)i * c + ctx->my_col;
-  pp_ring(ctx, zbuf, r, ctx->my_row, column_nodes, ctx->map.row_sets, ctx->map.row_runs,
+  long* ring_nodes = ctx->ring_nodes;
+  for (int i = 0; i < r; i++) ring_nodes[i] = (long)i * c + ctx->my_col; /* this column */
+  pp_ring(ctx, zbuf, r, ctx->my_row, ring_nodes, ctx->map.row_sets, ctx->map.row_runs,
           MSG_PP_PHASE1, 0);
-  static long row_nodes[COMPOSE_MAX_NODES];
-  for (int j = 0; j < c; j++) row_nodes[j] = (long)ctx->my_row * c + j;
-  pp_ring(ctx, zbuf, c, ctx->my_col, row_nodes, ctx->map.node_sets + (int64_t)ctx->my_row * c,
+  for (int j = 0; j < c; j++) ring_nodes[j] = (long)ctx->my_row * c + j; /* this row */
+  pp_ring(ctx, zbuf, c, ctx->my_col, ring_nodes, ctx->map.node_sets + (int64_t)ctx->my_row * c,
           ctx->map.node_runs, MSG_PP_PHASE2, 1);
 }

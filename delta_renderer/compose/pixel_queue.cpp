@@ -1,7 +1,8 @@
 /* pixel_queue.cpp: fixed-capacity active-pixel messages (§4.5, §4.7). */
 #include "pixel_queue.h"
+#include "compose_fatal.h"
 #include "sparse_buffer.h"
-#include "../nx_shim/nx.h"
+#include "nx.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -29,32 +30,20 @@ void pmb_free(PixelMsgBuffer* b) {
 
 uint32_t pixel_msg_count(const void* msg, long bytes, long node, long type) {
   PixelMsgHeader h;
-  if (bytes < (long)sizeof h) {
-    fprintf(stderr, "compose: message type %ld from node %ld is %ld bytes, shorter than its header\n",
-            type, node, bytes);
-    exit(1);
-  }
+  if (bytes < (long)sizeof h) compose_fatal(type, node, "%ld bytes, shorter than its header", bytes);
   memcpy(&h, msg, sizeof h);
-  if (h.layout >= (uint32_t)PIXEL_WIRE_COUNT) {
-    fprintf(stderr, "compose: message type %ld from node %ld names pixel layout %u; known are 0 to %d\n",
-            type, node, h.layout, PIXEL_WIRE_COUNT - 1);
-    exit(1);
-  }
-  if ((long)(sizeof h + (size_t)h.count * (size_t)pixel_wire_bytes((int)h.layout)) != bytes) {
-    fprintf(stderr, "compose: message type %ld from node %ld: %u pixels do not fill its %ld bytes\n",
-            type, node, h.count, bytes);
-    exit(1);
-  }
+  if (h.layout >= (uint32_t)PIXEL_WIRE_COUNT)
+    compose_fatal(type, node, "names pixel layout %u; known are 0 to %d", h.layout, PIXEL_WIRE_COUNT - 1);
+  if ((long)(sizeof h + (size_t)h.count * (size_t)pixel_wire_bytes((int)h.layout)) != bytes)
+    compose_fatal(type, node, "%u pixels do not fill its %ld bytes", h.count, bytes);
   return h.count;
 }
 
 void pixel_msg_require_layout(const void* msg, long node, long type, int want_layout) {
   const int layout = pixel_msg_layout(msg);
-  if (layout != want_layout) {
-    fprintf(stderr, "compose: message type %ld from node %ld carries pixels with %s; this run composes %s\n",
-            type, node, pixel_wire_name(layout), pixel_wire_name(want_layout));
-    exit(1);
-  }
+  if (layout != want_layout)
+    compose_fatal(type, node, "carries pixels with %s; this run composes %s", pixel_wire_name(layout),
+                  pixel_wire_name(want_layout));
 }
 
 uint32_t pixel_msg_count_layout(const void* msg, long bytes, long node, long type, int want_layout) {
@@ -83,11 +72,7 @@ uint32_t pixel_msg_check(const void* msg, long bytes, int64_t screen_pixels, lon
     case PIXEL_WIRE_Q16: k = first_off_screen(p, count, PIXEL_WIRE_Q16, screen_pixels, &pos); break;
     default: k = first_off_screen(p, count, PIXEL_WIRE_F32, screen_pixels, &pos); break;
   }
-  if (k < count) {
-    fprintf(stderr, "compose: message type %ld from node %ld: pixel %u at index %u is off screen\n",
-            type, node, k, pos);
-    exit(1);
-  }
+  if (k < count) compose_fatal(type, node, "pixel %u at index %u is off screen", k, pos);
   return count;
 }
 
@@ -126,39 +111,28 @@ int64_t pixel_msg_compose(pixel_t* zbuf, const void* msg) {
 int64_t pixel_msg_compose_checked(pixel_t* zbuf, const void* msg, long bytes, int64_t screen_pixels,
                                   long node, long type) {
   const uint32_t count = pixel_msg_count(msg, bytes, node, type); /* header and length checked */
-  if (compose_message(zbuf, msg, count, screen_pixels)) {
-    fprintf(stderr, "compose: message type %ld from node %ld holds a pixel off the screen\n", type, node);
-    exit(1);
-  }
+  if (compose_message(zbuf, msg, count, screen_pixels)) compose_fatal(type, node, "holds a pixel off the screen");
   return count;
 }
 
 void pixel_wire_inexact_fail(int layout, long type, long node) {
-  fprintf(stderr, "compose: node %ld: a pixel for node %ld (message type %ld) has a depth or alpha that %s"
-                  " cannot carry: the renderer wrote no quantised depth (--depth 24 and 16 need the"
-                  " configurable renderer of delta_render)\n",
-          (long)mynode(), node, type, pixel_wire_name(layout));
-  exit(1);
+  compose_fatal(type, -1,
+                "a pixel for node %ld has a depth or alpha that %s cannot carry: the renderer wrote no"
+                " quantised depth (--depth 24 and 16 need the configurable renderer of delta_render)",
+                node, pixel_wire_name(layout));
 }
 
 void portion_msg_check(long type, long bytes, long node, long want_bytes, long want_node) {
   if (bytes == want_bytes && node == want_node) return;
-  if (want_bytes < 0) {
-    fprintf(stderr, "compose: node %ld: message type %ld from node %ld is %ld bytes with a header no message"
-                    " of this step has (expected from node %ld)\n",
-            (long)mynode(), type, node, bytes, want_node);
-    exit(1);
-  }
-  fprintf(stderr, "compose: node %ld: message type %ld from node %ld is %ld bytes; expected %ld bytes from node %ld\n",
-          (long)mynode(), type, node, bytes, want_bytes, want_node);
-  exit(1);
+  if (want_bytes < 0)
+    compose_fatal(type, node, "%ld bytes with a header no message of this step has (expected from node %ld)", bytes,
+                  want_node);
+  compose_fatal(type, node, "%ld bytes; expected %ld bytes from node %ld", bytes, want_bytes, want_node);
 }
 
 void pixel_msg_check_sender(long type, long node, long want_node) {
   if (node == want_node) return;
-  fprintf(stderr, "compose: node %ld: message type %ld from node %ld; this step's sender is node %ld\n",
-          (long)mynode(), type, node, want_node);
-  exit(1);
+  compose_fatal(type, node, "this step's sender is node %ld", want_node);
 }
 
 int compose_leftover_check(int frame, char* err, size_t errlen) {

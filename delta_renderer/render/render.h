@@ -20,7 +20,7 @@
 #include <stdint.h>
 
 #include "pixel.h"
-#include "../spd_tools/scene.h"
+#include "scene.h"
 
 #define RENDER_MIN_RES 64
 #define RENDER_MAX_RES 2048
@@ -203,13 +203,5 @@ void image_resolve(const ZBuffer* zbuf, const float background[3], int channels,
 void image_background_rgb8(const float background[3], uint8_t out[3]);
 /* A packed RGB picture of pixels pixels as channels 3 (a copy) or 4 (alpha 255). */
 void image_rgb_to_channels(const uint8_t* rgb, int64_t pixels, int channels, uint8_t* out);
-
-/* Write an RGB/RGBA PNG via a temporary file renamed into place. 0, or -1 with a message. */
-int image_write_png(const char* path, const uint8_t* pixels, int width, int height, int channels,
-                    char* err, size_t errlen);
-
-/* Read a PNG as RGBA8 (malloc'd into *pixels). 0, or -1 with a message. */
-int image_read_png(const char* path, uint8_t** pixels, int* width, int* height, char* err,
-                   size_t errlen);
 
 #endif

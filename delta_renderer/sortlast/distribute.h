@@ -18,7 +18,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-#include "../spd_tools/scene.h"
+#include "scene.h"
 
 enum DistributeMode { DIST_INTERLEAVE = 0, DIST_GROUP = 1, DIST_GROUP_INTERLEAVE = 2 };
 

@@ -7,9 +7,8 @@
  * of a composed portion is the hull of the local box and the incoming one. A box is never
  * bigger than its portion, so PPB never sends more pixels than PP. */
 #include "compose.h"
-#include "msg_types.h"
-#include "sim_cost.h"
-#include "../nx_shim/nx.h"
+#include "compose_msg_types.h"
+#include "nx.h"
 
 #include <string.h>
 
@@ -39,7 +38,7 @@ static BBox ppb_ring(ComposeContext* ctx, pixel_t* zbuf, int ring, int my_pos, c
     int64_t n = bbox_pack_strips(zbuf, runs + out->first, out->count, w, box, ctx->send_pixels + 2);
     ComposeCounters* c = &ctx->counters;
     c->bytes_packed += n * (int64_t)sizeof(pixel_t);
-    sim_charge(ctx->sim); /* the packing, before the message leaves */
+    compose_charge(ctx); /* the packing, before the message leaves */
     long smid = isend(type, ctx->send_pixels, (long)((n + 2) * sizeof(pixel_t)), next, 0);
     msgwait(rmid);
     /* the box lies in the portion, and its strips fill the rest of the message exactly */
@@ -61,7 +60,7 @@ static BBox ppb_ring(ComposeContext* ctx, pixel_t* zbuf, int ring, int my_pos, c
     c->messages_received[phase]++;
     c->pixels_composed += m;
     c->bytes_unpacked += m * (int64_t)sizeof(pixel_t);
-    sim_charge(ctx->sim); /* the composition */
+    compose_charge(ctx); /* the composition */
     msgwait(smid);
     cur = k;
   }
@@ -70,8 +69,8 @@ static BBox ppb_ring(ComposeContext* ctx, pixel_t* zbuf, int ring, int my_pos, c
 
 void compose_ppb(ComposeContext* ctx, pixel_t* zbuf) {
   const int r = ctx->opt.rows, c = ctx->opt.cols;
-  static long ring_nodes[COMPOSE_MAX_NODES];
-  static BBox ring_boxes[COMPOSE_MAX_NODES];
+  long* ring_nodes = ctx->ring_nodes;
+  BBox* ring_boxes = ctx->ring_boxes;
   for (int i = 0; i < r; i++) {
     ring_nodes[i] = (long)i * c + ctx->my_col;
     ring_boxes[i] = bbox_empty();

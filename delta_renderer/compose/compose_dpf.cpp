@@ -19,9 +19,8 @@
  * send whether or not its receiver has posted a receive, as long as the receiver is inside an
  * NX call, and every wait here is one. */
 #include "compose.h"
-#include "msg_types.h"
-#include "sim_cost.h"
-#include "../nx_shim/nx.h"
+#include "compose_msg_types.h"
+#include "nx.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -56,16 +55,11 @@ PIXEL_WIRE_INLINE int64_t dpf_take_phase1_pixels(ComposeContext* ctx, pixel_t* z
   for (uint32_t k = 0; k < n; k++, p += pb) {
     uint32_t t;
     const pixel_t key = pixel_wire_get(p, layout, &t);
-    if ((int64_t)t >= ctx->screen_pixels) {
-      fprintf(stderr, "compose: message type %ld from node %ld holds a pixel off the screen\n", type, node);
-      exit(1);
-    }
+    if ((int64_t)t >= ctx->screen_pixels) compose_fatal(type, node, "holds a pixel off the screen");
     int o = owner[t];
     if (o != me) {
-      if (ctx->node_row[o] != ctx->my_row) {
-        fprintf(stderr, "compose: node %d got pixel %u of node %d in phase 1\n", me, t, o);
-        exit(1);
-      }
+      if (ctx->node_row[o] != ctx->my_row)
+        compose_fatal(type, node, "pixel %u is node %d's, in another mesh row: no phase-1 pixel of this node", t, o);
       if (zbuf[t] == PIXEL_EMPTY) {
         pixel_queue_append(&ctx->queue_phase2[ctx->node_col[o]], t, key);
         queued++;
@@ -108,7 +102,7 @@ static void dpf_take_message(DpfStream* s) {
   ctx->counters.bytes_unpacked += n * (int64_t)pixel_wire_bytes(ctx->opt.pixel_layout);
   if (ctx->opt.pixel_layout != PIXEL_WIRE_F32) ctx->counters.pixels_converted += n;
   ctx->counters.messages_received[s->phase]++;
-  sim_charge(ctx->sim); /* the composition of this message */
+  compose_charge(ctx); /* the composition of this message */
 }
 
 static void dpf_poll_receive(DpfStream* s) {
@@ -237,7 +231,7 @@ void compose_dpf(ComposeContext* ctx, pixel_t* zbuf) {
   /* without a phase 1 (one mesh row) nothing changed the queued values since they were read */
   if (r > 1 || ctx->audit_stamp) /* (the audit of phase 2 is made there) */
     for (int j = 1; j < c; j++) dpf_refresh(ctx, zbuf, &ctx->queue_phase2[(jc + j) % c]);
-  sim_charge(ctx->sim);
+  compose_charge(ctx);
   for (int j = 1; j < c; j++) {
     int dest_col = (jc + j) % c;
     dpf_step(ctx, zbuf, &ctx->queue_phase2[dest_col], (long)i * c + dest_col, (long)i * c + (jc - j + c) % c,

@@ -1,9 +1,8 @@
 /* compose.cpp: the composition contract of §4 -- scheme names, set-up of the regions and the
  * bounded buffers every scheme uses, the per-frame entry point and the serial reference. */
 #include "compose.h"
-#include "sim_cost.h"
 #include "sparse_buffer.h"
-#include "../nx_shim/nx.h"
+#include "nx.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -41,7 +40,7 @@ void compose_options_default(ComposeOptions* opt) {
   opt->buffer_bytes = COMPOSE_DEFAULT_BUFFER_BYTES;
   opt->poll_every = COMPOSE_DEFAULT_POLL_EVERY;
   opt->message_bytes = COMPOSE_DEFAULT_MESSAGE_BYTES;
-  opt->pixel_layout = compose_default_pixel_layout;
+  opt->pixel_layout = PIXEL_WIRE_F32; /* the paper's 12-byte active pixel */
 }
 
 void compose_counters_clear(ComposeCounters* c) { memset(c, 0, sizeof *c); }
@@ -68,10 +67,9 @@ static int fail(char* err, size_t errlen, const char* what) {
   return -1;
 }
 
-int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, int my_node,
-                 char* err, size_t errlen) {
-  memset(ctx, 0, sizeof *ctx);
-  ctx->opt = *opt;
+/* Options a context cannot be built from; everything here is local, so every node refuses the
+ * same options at once. */
+static int check_options(const ComposeOptions* opt, int num_nodes, int my_node, char* err, size_t errlen) {
   if (opt->scheme < 0 || opt->scheme >= SCHEME_COUNT) return fail(err, errlen, "unknown scheme");
   if (opt->rows < 1 || opt->cols < 1 || (int64_t)opt->rows * opt->cols != num_nodes) {
     snprintf(err, errlen, "compose: mesh %d x %d does not fit %d nodes", opt->rows, opt->cols,
@@ -104,6 +102,108 @@ int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, 
     snprintf(err, errlen, "compose: --poll-every must be at least 1 (got %d)", opt->poll_every);
     return -1;
   }
+  return 0;
+}
+
+/* BS, PP and PPB: one incoming portion (and PPB's outgoing packed one and its boxes), and the
+ * ring tables of PP's and PPB's pipelines. 0, or -1 out of memory. */
+static int init_portions(ComposeContext* ctx) {
+  const ComposeOptions* opt = &ctx->opt;
+  int64_t portion = 0;
+  for (int i = 0; i < opt->rows; i++)
+    if (ctx->map.row_sets[i].pixels > portion) portion = ctx->map.row_sets[i].pixels;
+  if (opt->scheme == SCHEME_BS) portion = ctx->screen_pixels / 2 + 1;
+  ctx->portion_capacity = portion;
+  const int s = opt->scheme;
+  if (s != SCHEME_BS && s != SCHEME_PP && s != SCHEME_PPB) return 0;
+  /* PPB's messages carry a BBox (16 bytes = 2 pixels) before the strips */
+  ctx->recv_pixels = (pixel_t*)malloc((size_t)(portion + 2) * sizeof(pixel_t));
+  const int ring = opt->rows > opt->cols ? opt->rows : opt->cols;
+  ctx->ring_nodes = (long*)malloc((size_t)ring * sizeof(long));
+  if (!ctx->recv_pixels || !ctx->ring_nodes) return -1;
+  if (s == SCHEME_PPB) {
+    ctx->send_pixels = (pixel_t*)malloc((size_t)(portion + 2) * sizeof(pixel_t));
+    ctx->part_boxes = (BBox*)malloc((size_t)ctx->num_nodes * sizeof(BBox));
+    ctx->ring_boxes = (BBox*)malloc((size_t)ring * sizeof(BBox));
+    if (!ctx->send_pixels || !ctx->part_boxes || !ctx->ring_boxes) return -1;
+  }
+  return 0;
+}
+
+/* DPF and DPFL: two receive buffers and one active-pixel queue per destination of each phase,
+ * all in one sparse store sized for the worst case. 0, or -1 out of memory. */
+static int init_dpf_queues(ComposeContext* ctx) {
+  const ComposeOptions* opt = &ctx->opt;
+  const int layout = opt->pixel_layout;
+  for (int k = 0; k < 2; k++)
+    if (pmb_alloc_layout(&ctx->msg_recv[k], opt->message_bytes, layout) != 0) return -1;
+  const int32_t chunk = ctx->msg_recv[0].max_count;
+  int64_t store = 0;
+  for (int i = 0; i < opt->rows; i++)
+    if (i != ctx->my_row) store += pixel_queue_bytes(ctx->map.row_sets[i].pixels, chunk, layout);
+  for (int j = 0; j < opt->cols; j++)
+    if (j != ctx->my_col)
+      store += pixel_queue_bytes(ctx->map.node_sets[ctx->my_row * opt->cols + j].pixels, chunk, layout);
+  ctx->queue_store_bytes = store > 0 ? store : 1;
+  ctx->queue_store = (unsigned char*)sparse_buffer_alloc((size_t)ctx->queue_store_bytes);
+  ctx->queue_phase1 = (PixelQueue*)calloc((size_t)opt->rows, sizeof(PixelQueue));
+  ctx->queue_phase2 = (PixelQueue*)calloc((size_t)opt->cols, sizeof(PixelQueue));
+  if (!ctx->queue_store || !ctx->queue_phase1 || !ctx->queue_phase2) return -1;
+  int64_t at = 0;
+  for (int i = 0; i < opt->rows; i++) {
+    if (i == ctx->my_row) continue;
+    int64_t cap = pixel_queue_bytes(ctx->map.row_sets[i].pixels, chunk, layout);
+    pixel_queue_init(&ctx->queue_phase1[i], ctx->queue_store + at, cap, chunk, layout);
+    at += cap;
+  }
+  for (int j = 0; j < opt->cols; j++) {
+    if (j == ctx->my_col) continue;
+    int64_t cap = pixel_queue_bytes(ctx->map.node_sets[ctx->my_row * opt->cols + j].pixels, chunk, layout);
+    pixel_queue_init(&ctx->queue_phase2[j], ctx->queue_store + at, cap, chunk, layout);
+    at += cap;
+  }
+  return 0;
+}
+
+/* DPFS and DPFSL: the remote mask, the A- and B-type buffer rings and every node's route. 0, or
+ * -1 out of memory. */
+static int init_dpfs_buffers(ComposeContext* ctx) {
+  const ComposeOptions* opt = &ctx->opt;
+  const int num_nodes = ctx->num_nodes, my_node = ctx->my_node;
+  ctx->remote_mask = (uint8_t*)malloc((size_t)ctx->screen_pixels);
+  ctx->dpfs_out_a = (DpfsOutBuffer*)calloc((size_t)opt->rows, sizeof(DpfsOutBuffer));
+  ctx->dpfs_out_b = (DpfsOutBuffer*)calloc((size_t)opt->cols, sizeof(DpfsOutBuffer));
+  ctx->dpfs_route = (DpfsOutBuffer**)calloc((size_t)num_nodes, sizeof(DpfsOutBuffer*));
+  ctx->dpfs_route_phase = (uint8_t*)calloc((size_t)num_nodes, 1);
+  if (!ctx->remote_mask || !ctx->dpfs_out_a || !ctx->dpfs_out_b || !ctx->dpfs_route || !ctx->dpfs_route_phase)
+    return -1;
+  /* a pixel of node n goes along y to n's row (A-type) unless n is in this row (B-type) */
+  for (int n = 0; n < num_nodes; n++) {
+    if (n == my_node) continue;
+    const int row = n / opt->cols, col = n % opt->cols;
+    ctx->dpfs_route[n] = row != ctx->my_row ? &ctx->dpfs_out_a[row] : &ctx->dpfs_out_b[col];
+    ctx->dpfs_route_phase[n] = row != ctx->my_row ? 0 : 1;
+  }
+  for (int64_t t = 0; t < ctx->screen_pixels; t++)
+    ctx->remote_mask[t] = ctx->map.owner[t] != my_node;
+  for (int k = 0; k < opt->rows + opt->cols; k++) {
+    int is_a = k < opt->rows, idx = is_a ? k : k - opt->rows;
+    DpfsOutBuffer* o = is_a ? &ctx->dpfs_out_a[idx] : &ctx->dpfs_out_b[idx];
+    o->node = is_a ? (long)idx * opt->cols + ctx->my_col : (long)ctx->my_row * opt->cols + idx;
+    for (int b = 0; b < DPFS_RING; b++) o->mid[b] = -1;
+    if (is_a ? idx == ctx->my_row : idx == ctx->my_col) continue; /* no buffer to oneself */
+    if (pmb_alloc_layout(&o->buf[0], opt->buffer_bytes, opt->pixel_layout) != 0) return -1; /* the rest when needed */
+  }
+  for (int k = 0; k < 2; k++)
+    if (pmb_alloc_layout(&ctx->msg_recv[k], opt->buffer_bytes, opt->pixel_layout) != 0) return -1;
+  return 0;
+}
+
+int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, int my_node,
+                 char* err, size_t errlen) {
+  memset(ctx, 0, sizeof *ctx);
+  ctx->opt = *opt;
+  if (check_options(opt, num_nodes, my_node, err, errlen) != 0) return -1;
   ctx->num_nodes = num_nodes;
   ctx->my_node = my_node;
   ctx->my_row = my_node / opt->cols;
@@ -128,89 +228,19 @@ int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, 
     ctx->node_row = ctx->node_col = NULL;
     return -1;
   }
-
-  int64_t portion = 0;
-  for (int i = 0; i < opt->rows; i++)
-    if (ctx->map.row_sets[i].pixels > portion) portion = ctx->map.row_sets[i].pixels;
-  if (opt->scheme == SCHEME_BS) portion = ctx->screen_pixels / 2 + 1;
-  ctx->portion_capacity = portion;
-  int s = opt->scheme;
-  if (s == SCHEME_BS || s == SCHEME_PP || s == SCHEME_PPB) {
-    /* PPB's messages carry a BBox (16 bytes = 2 pixels) before the strips */
-    ctx->recv_pixels = (pixel_t*)malloc((size_t)(portion + 2) * sizeof(pixel_t));
-    if (!ctx->recv_pixels) goto oom;
-  }
-  if (s == SCHEME_PPB) {
-    ctx->send_pixels = (pixel_t*)malloc((size_t)(portion + 2) * sizeof(pixel_t));
-    ctx->part_boxes = (BBox*)malloc((size_t)num_nodes * sizeof(BBox));
-    if (!ctx->send_pixels || !ctx->part_boxes) goto oom;
-  }
-  if (s == SCHEME_DPF || s == SCHEME_DPFL) {
-    const int layout = opt->pixel_layout;
-    for (int k = 0; k < 2; k++)
-      if (pmb_alloc_layout(&ctx->msg_recv[k], opt->message_bytes, layout) != 0) goto oom;
-    const int32_t chunk = ctx->msg_recv[0].max_count;
-    int64_t store = 0;
-    for (int i = 0; i < opt->rows; i++)
-      if (i != ctx->my_row) store += pixel_queue_bytes(ctx->map.row_sets[i].pixels, chunk, layout);
-    for (int j = 0; j < opt->cols; j++)
-      if (j != ctx->my_col)
-        store += pixel_queue_bytes(ctx->map.node_sets[ctx->my_row * opt->cols + j].pixels, chunk, layout);
-    ctx->queue_store_bytes = store > 0 ? store : 1;
-    ctx->queue_store = (unsigned char*)sparse_buffer_alloc((size_t)ctx->queue_store_bytes);
-    ctx->queue_phase1 = (PixelQueue*)calloc((size_t)opt->rows, sizeof(PixelQueue));
-    ctx->queue_phase2 = (PixelQueue*)calloc((size_t)opt->cols, sizeof(PixelQueue));
-    if (!ctx->queue_store || !ctx->queue_phase1 || !ctx->queue_phase2) goto oom;
-    int64_t at = 0;
-    for (int i = 0; i < opt->rows; i++) {
-      if (i == ctx->my_row) continue;
-      int64_t cap = pixel_queue_bytes(ctx->map.row_sets[i].pixels, chunk, layout);
-      pixel_queue_init(&ctx->queue_phase1[i], ctx->queue_store + at, cap, chunk, layout);
-      at += cap;
-    }
-    for (int j = 0; j < opt->cols; j++) {
-      if (j == ctx->my_col) continue;
-      int64_t cap = pixel_queue_bytes(ctx->map.node_sets[ctx->my_row * opt->cols + j].pixels, chunk, layout);
-      pixel_queue_init(&ctx->queue_phase2[j], ctx->queue_store + at, cap, chunk, layout);
-      at += cap;
-    }
-  }
-  if (s == SCHEME_DPFS || s == SCHEME_DPFSL) {
-    ctx->remote_mask = (uint8_t*)malloc((size_t)ctx->screen_pixels);
-    ctx->dpfs_out_a = (DpfsOutBuffer*)calloc((size_t)opt->rows, sizeof(DpfsOutBuffer));
-    ctx->dpfs_out_b = (DpfsOutBuffer*)calloc((size_t)opt->cols, sizeof(DpfsOutBuffer));
-    ctx->dpfs_route = (DpfsOutBuffer**)calloc((size_t)num_nodes, sizeof(DpfsOutBuffer*));
-    ctx->dpfs_route_phase = (uint8_t*)calloc((size_t)num_nodes, 1);
-    if (!ctx->remote_mask || !ctx->dpfs_out_a || !ctx->dpfs_out_b || !ctx->dpfs_route || !ctx->dpfs_route_phase)
-      goto oom;
-    /* a pixel of node n goes along y to n's row (A-type) unless n is in this row (B-type) */
-    for (int n = 0; n < num_nodes; n++) {
-      if (n == my_node) continue;
-      const int row = n / opt->cols, col = n % opt->cols;
-      ctx->dpfs_route[n] = row != ctx->my_row ? &ctx->dpfs_out_a[row] : &ctx->dpfs_out_b[col];
-      ctx->dpfs_route_phase[n] = row != ctx->my_row ? 0 : 1;
-    }
-    for (int64_t t = 0; t < ctx->screen_pixels; t++)
-      ctx->remote_mask[t] = ctx->map.owner[t] != my_node;
-    for (int k = 0; k < opt->rows + opt->cols; k++) {
-      int is_a = k < opt->rows, idx = is_a ? k : k - opt->rows;
-      DpfsOutBuffer* o = is_a ? &ctx->dpfs_out_a[idx] : &ctx->dpfs_out_b[idx];
-      o->node = is_a ? (long)idx * opt->cols + ctx->my_col : (long)ctx->my_row * opt->cols + idx;
-      for (int b = 0; b < DPFS_RING; b++) o->mid[b] = -1;
-      if (is_a ? idx == ctx->my_row : idx == ctx->my_col) continue; /* no buffer to oneself */
-      if (pmb_alloc_layout(&o->buf[0], opt->buffer_bytes, opt->pixel_layout) != 0) goto oom; /* the rest when needed */
-    }
-    for (int k = 0; k < 2; k++)
-      if (pmb_alloc_layout(&ctx->msg_recv[k], opt->buffer_bytes, opt->pixel_layout) != 0) goto oom;
-  }
-  if (opt->audit) {
+  const int s = opt->scheme;
+  int failed = init_portions(ctx) != 0;
+  if (!failed && (s == SCHEME_DPF || s == SCHEME_DPFL)) failed = init_dpf_queues(ctx) != 0;
+  if (!failed && (s == SCHEME_DPFS || s == SCHEME_DPFSL)) failed = init_dpfs_buffers(ctx) != 0;
+  if (!failed && opt->audit) {
     ctx->audit_stamp = (uint32_t*)calloc((size_t)ctx->screen_pixels, sizeof(uint32_t));
-    if (!ctx->audit_stamp) goto oom;
+    failed = !ctx->audit_stamp;
+  }
+  if (failed) {
+    compose_free(ctx);
+    return fail(err, errlen, "out of memory for the composition buffers");
   }
   return 0;
-oom:
-  compose_free(ctx);
-  return fail(err, errlen, "out of memory for the composition buffers");
 }
 
 void compose_free(ComposeContext* ctx) {
@@ -218,6 +248,8 @@ void compose_free(ComposeContext* ctx) {
   free(ctx->recv_pixels);
   free(ctx->send_pixels);
   free(ctx->part_boxes);
+  free(ctx->ring_nodes);
+  free(ctx->ring_boxes);
   for (int k = 0; k < 2; k++) pmb_free(&ctx->msg_recv[k]);
   sparse_buffer_free(ctx->queue_store, (size_t)ctx->queue_store_bytes);
   free(ctx->queue_phase1);
@@ -268,11 +300,11 @@ void compose_frame(ComposeContext* ctx, pixel_t* zbuf) {
 
 void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at) {
   compose_counters_clear(&ctx->counters);
-  if (ctx->sim) sim_charge_compose_cleared(ctx->sim);
+  if (ctx->cost_hook) ctx->cost_hook(ctx->cost_user, COMPOSE_COST_COUNTERS_CLEARED);
   ctx->audit_epoch += 2;
   if (ctx->opt.scheme == SCHEME_PPB) compose_ppb_prepare(ctx, zbuf);
   if (ctx->opt.scheme == SCHEME_DPF || ctx->opt.scheme == SCHEME_DPFL) compose_dpf_prepare(ctx, zbuf);
-  sim_charge(ctx->sim); /* the pre-processing is Rend's (§5) */
+  compose_charge(ctx); /* the pre-processing is Rend's (§5) */
   *prepared_at = dclock();
   switch (ctx->opt.scheme) {
     case SCHEME_BS: compose_bs(ctx, zbuf); break;

@@ -5,9 +5,8 @@
  * half it keeps. The ranges are region_map.h's REGION_HALVING, so node n ends with its 1/N.
  * Stage 0 pairs nodes of a row (x) first, as Fig. 3 does. */
 #include "compose.h"
-#include "msg_types.h"
-#include "sim_cost.h"
-#include "../nx_shim/nx.h"
+#include "compose_msg_types.h"
+#include "nx.h"
 
 void compose_bs(ComposeContext* ctx, pixel_t* zbuf) {
   const int me = ctx->my_node;
@@ -36,7 +35,7 @@ void compose_bs(ComposeContext* ctx, pixel_t* zbuf) {
     c->messages_received[0]++;
     c->pixels_composed += keep_n;
     c->bytes_unpacked += keep_n * (int64_t)sizeof(pixel_t);
-    sim_charge(ctx->sim); /* the composition before the next stage's send */
+    compose_charge(ctx); /* the composition before the next stage's send */
     msgwait(smid);
     lo = keep_lo;
     hi = keep_hi;

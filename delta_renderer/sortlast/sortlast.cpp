@@ -11,14 +11,15 @@
 
 #include "distribute.h"
 #include "gather.h"
-#include "msg_types.h"
+#include "sortlast_msg_types.h"
 #include "output_file.h"
 #include "pixel_queue.h"
+#include "image_io.h"
 #include "render.h"
 #include "sim_cost.h"
-#include "../nx_shim/logical_mesh.h"
-#include "../nx_shim/nx.h"
-#include "../spd_tools/scene_load.h"
+#include "logical_mesh.h"
+#include "nx.h"
+#include "scene_load.h"
 
 void sortlast_options_default(SortlastOptions* so) {
   memset(so, 0, sizeof *so);
@@ -387,6 +388,7 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
   copt.cols = (int)mesh.columns;
   copt.buffer_bytes = so->buffer_bytes;
   copt.poll_every = so->poll_every;
+  copt.pixel_layout = options_pixel_layout(&ropts->settings); /* the depth it renders */
   ComposeContext ctx;
   if (compose_init(&ctx, &copt, nodes, me, err, sizeof err) != 0) {
     if (me == 0) fprintf(stderr, "%s: %s\n", program, err);
@@ -508,7 +510,10 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
   }
   SimCharge sim;
   sim_charge_init(&sim, &scales);
-  ctx.sim = sim.active ? &sim : NULL;
+  if (sim.active) { /* real runs leave the composition's cost hook NULL */
+    ctx.cost_hook = sim_charge_compose_hook;
+    ctx.cost_user = &sim;
+  }
   double sum[4] = {0, 0, 0, 0};
   int status = 0;
   /* a failure found after the frame's last collective (a stray message, a dump, node 0's --check
@@ -553,7 +558,7 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
       active = ctx.counters.active_pixels;
     } else {
       render_triangles(&setup, local.tris, (long)local.num_triangles, &zbuf, NULL, &stats);
-      sim_charge(ctx.sim);
+      sim_charge(&sim);
       double t1 = dclock();
       /* counting active pixels is bookkeeping, kept out of both figures */
       active = compose_count_active(zbuf.pixels, (int64_t)settings.width * settings.height);
