@@ -1,5 +1,5 @@
 # One folder of tests per component; each is owned with its component.
-foreach(part nx spd render compose bench hardening legacy accuracy)
+foreach(part arch nx spd render compose bench hardening legacy accuracy)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${part}/CMakeLists.txt)
     add_subdirectory(${part})
   endif()

@@ -76,6 +76,157 @@ static int64_t share_total(int mode, int64_t total, int nodes, int me) {
   return share_of_chunk(mode, 0, total, total, nodes, me);
 }
 
+/* Node 0: opens the scene (a streamed .tri, or one loaded or generated in memory) and fills the
+ * header every node gets; h->status 1 with a message on failure. */
+static void node0_open(int mode, const char* scene_arg, int size_factor, DistHeader* h, TriSource* src,
+                       Scene* memory_scene, char* err, size_t errlen) {
+  if (mode < 0 || mode > 2) {
+    snprintf(err, errlen, "distribute: unknown mode %d", mode);
+    h->status = 1;
+  } else if (ends_with(scene_arg, ".tri")) {
+    src->reader = tri_open(scene_arg, &h->scene, err, errlen);
+    if (!src->reader) h->status = 1;
+  } else if (scene_load(scene_arg, size_factor, memory_scene, err, errlen) != 0) {
+    h->status = 1;
+  } else {
+    src->memory = memory_scene;
+    h->scene = *memory_scene;
+  }
+  h->total = h->scene.num_triangles;
+  h->scene.tris = NULL;
+  if (!h->status && h->total < 0) {
+    snprintf(err, errlen, "distribute: %s: negative triangle count", scene_arg);
+    h->status = 1;
+  }
+}
+
+/* Node 0's buffers: chunk k's small groups travel from packed[k % 2] while chunk k + 1 is read. */
+struct DistBuffers {
+  Triangle* raw;
+  Triangle* packed[2];
+  long* mids[2];  /* per node, the isend of packed[k]'s share, or -1 */
+  int64_t* count; /* per node, its triangles of the chunk */
+  int64_t* offset;
+};
+
+static int dist_buffers_alloc(DistBuffers* b, int nodes) {
+  b->raw = (Triangle*)malloc(sizeof(Triangle) * DIST_LARGE_GROUP);
+  b->packed[0] = (Triangle*)malloc(sizeof(Triangle) * DIST_LARGE_GROUP);
+  b->packed[1] = (Triangle*)malloc(sizeof(Triangle) * DIST_LARGE_GROUP);
+  b->mids[0] = (long*)malloc(sizeof(long) * nodes);
+  b->mids[1] = (long*)malloc(sizeof(long) * nodes);
+  b->count = (int64_t*)malloc(sizeof(int64_t) * nodes);
+  b->offset = (int64_t*)malloc(sizeof(int64_t) * (nodes + 1));
+  for (int k = 0; k < 2 && b->mids[k]; k++)
+    for (int n = 0; n < nodes; n++) b->mids[k][n] = -1;
+  return b->raw && b->packed[0] && b->packed[1] && b->mids[0] && b->mids[1] && b->count && b->offset ? 0 : -1;
+}
+
+static void dist_buffers_free(DistBuffers* b) {
+  free(b->raw);
+  free(b->packed[0]);
+  free(b->packed[1]);
+  free(b->mids[0]);
+  free(b->mids[1]);
+  free(b->count);
+  free(b->offset);
+}
+
+/* Sorts chunk [first, first + got) of raw into packed by owner, each node's triangles in file
+ * order: offset[n] is where node n's count[n] begin. */
+static void pack_chunk(DistBuffers* b, Triangle* packed, int mode, int64_t first, long got, int64_t total,
+                       int nodes) {
+  for (int n = 0; n < nodes; n++) b->count[n] = 0;
+  for (long k = 0; k < got; k++) b->count[distribute_owner(mode, first + k, total, nodes)]++;
+  b->offset[0] = 0;
+  for (int n = 0; n < nodes; n++) b->offset[n + 1] = b->offset[n] + b->count[n];
+  for (int n = 0; n < nodes; n++) b->count[n] = 0;
+  for (long k = 0; k < got; k++) {
+    int n = distribute_owner(mode, first + k, total, nodes);
+    packed[b->offset[n] + b->count[n]++] = b->raw[k];
+  }
+}
+
+/* Node 0: reads the scene a large group at a time and sends every node its small groups,
+ * keeping its own in local. On a failure (no memory, a bad record half-way) every node still
+ * expecting triangles is told to stop waiting. 0, or 1 with a message. */
+static int node0_send_shares(int mode, const char* scene_arg, int64_t total, TriSource* src, Scene* local,
+                             DistributeStats* stats, char* err, size_t errlen) {
+  const int nodes = (int)numnodes();
+  DistBuffers b;
+  int failed = dist_buffers_alloc(&b, nodes) != 0;
+  if (failed) snprintf(err, errlen, "distribute: out of memory");
+  long got = 0;
+  if (!failed && total > 0) {
+    got = source_read(src, b.raw, total < DIST_LARGE_GROUP ? (long)total : DIST_LARGE_GROUP, err, errlen);
+    if (got <= 0) failed = 1;
+  }
+  int64_t first = 0, filled = 0;
+  int cur = 0;
+  while (!failed && first < total) {
+    /* the sends from this buffer two chunks ago must be done before it is overwritten */
+    for (int n = 1; n < nodes; n++)
+      if (b.mids[cur][n] >= 0) { msgwait(b.mids[cur][n]); b.mids[cur][n] = -1; }
+    pack_chunk(&b, b.packed[cur], mode, first, got, total, nodes);
+    memcpy(local->tris + filled, b.packed[cur] + b.offset[0], (size_t)b.count[0] * sizeof(Triangle));
+    filled += b.count[0];
+    for (int n = 1; n < nodes; n++) {
+      if (b.count[n] == 0) continue;
+      b.mids[cur][n] = isend(MSG_DIST_DATA, b.packed[cur] + b.offset[n], (long)(b.count[n] * sizeof(Triangle)), n, 0);
+      stats->messages_sent++;
+      stats->bytes_sent += b.count[n] * (int64_t)sizeof(Triangle);
+    }
+    first += got;
+    if (first < total) {
+      int64_t left = total - first;
+      got = source_read(src, b.raw, left < DIST_LARGE_GROUP ? (long)left : DIST_LARGE_GROUP, err, errlen);
+      if (got <= 0) {
+        if (got == 0) snprintf(err, errlen, "distribute: %s ended after %lld of %lld triangles", scene_arg,
+                               (long long)first, (long long)total);
+        failed = 1;
+      }
+    }
+    cur ^= 1;
+  }
+  for (int k = 0; k < 2 && b.mids[k]; k++)
+    for (int n = 1; n < nodes; n++)
+      if (b.mids[k][n] >= 0) msgwait(b.mids[k][n]);
+  if (failed) {
+    int64_t done_upto = first;
+    for (int n = 1; n < nodes; n++)
+      if (share_of_chunk(mode, done_upto, total - done_upto, total, nodes, n) > 0) {
+        int64_t code = 1;
+        csend(MSG_DIST_ABORT, &code, sizeof code, n, 0);
+      }
+  }
+  dist_buffers_free(&b);
+  return failed;
+}
+
+/* Every other node: the same chunks in the same order, a message only for a non-empty share.
+ * 0, or 1 with a message (node 0 gave up, or a message of the wrong type or size). */
+static int receive_share(int mode, int64_t total, Scene* local, char* err, size_t errlen) {
+  const int nodes = (int)numnodes(), me = (int)mynode();
+  int64_t filled = 0;
+  for (int64_t first = 0; first < total; first += DIST_LARGE_GROUP) {
+    int64_t n = total - first < DIST_LARGE_GROUP ? total - first : DIST_LARGE_GROUP;
+    int64_t k = share_of_chunk(mode, first, n, total, nodes, me);
+    if (k == 0) continue;
+    crecv(-1, local->tris + filled, (long)(k * sizeof(Triangle)));
+    if (infotype() == MSG_DIST_ABORT) {
+      snprintf(err, errlen, "node 0 failed while reading the scene (its message says why)");
+      return 1;
+    }
+    if (infotype() != MSG_DIST_DATA || infocount() != (long)(k * sizeof(Triangle))) {
+      snprintf(err, errlen, "distribute: node %d expected %lld triangles, got type %ld of %ld bytes", me,
+               (long long)k, infotype(), infocount());
+      return 1;
+    }
+    filled += k;
+  }
+  return 0;
+}
+
 int distribute_scene(int mode, const char* scene_arg, int size_factor, Scene* local,
                      DistributeStats* stats, char* err, size_t errlen) {
   const int nodes = (int)numnodes(), me = (int)mynode();
@@ -89,24 +240,7 @@ int distribute_scene(int mode, const char* scene_arg, int size_factor, Scene* lo
   TriSource src = {0, 0, 0};
 
   if (me == 0) {
-    if (mode < 0 || mode > 2) {
-      snprintf(err, errlen, "distribute: unknown mode %d", mode);
-      h.status = 1;
-    } else if (ends_with(scene_arg, ".tri")) {
-      src.reader = tri_open(scene_arg, &h.scene, err, errlen);
-      if (!src.reader) h.status = 1;
-    } else if (scene_load(scene_arg, size_factor, &memory_scene, err, errlen) != 0) {
-      h.status = 1;
-    } else {
-      src.memory = &memory_scene;
-      h.scene = memory_scene;
-    }
-    h.total = h.scene.num_triangles;
-    h.scene.tris = NULL;
-    if (!h.status && h.total < 0) {
-      snprintf(err, errlen, "distribute: %s: negative triangle count", scene_arg);
-      h.status = 1;
-    }
+    node0_open(mode, scene_arg, size_factor, &h, &src, &memory_scene, err, errlen);
     for (int n = 1; n < nodes; n++) csend(MSG_DIST_HEADER, &h, sizeof h, n, 0);
   } else {
     crecv(MSG_DIST_HEADER, &h, sizeof h);
@@ -127,101 +261,8 @@ int distribute_scene(int mode, const char* scene_arg, int size_factor, Scene* lo
     fprintf(stderr, "distribute: node %d: out of memory for %lld triangles\n", me, (long long)mine);
     exit(1);
   }
-  int failed = 0;
-  int64_t filled = 0;
-
-  if (me == 0) {
-    /* double buffering: chunk k's small groups travel while chunk k + 1 is read */
-    Triangle* raw = (Triangle*)malloc(sizeof(Triangle) * DIST_LARGE_GROUP);
-    Triangle* packed[2] = {(Triangle*)malloc(sizeof(Triangle) * DIST_LARGE_GROUP),
-                           (Triangle*)malloc(sizeof(Triangle) * DIST_LARGE_GROUP)};
-    long* mids[2] = {(long*)malloc(sizeof(long) * nodes), (long*)malloc(sizeof(long) * nodes)};
-    int64_t* count = (int64_t*)malloc(sizeof(int64_t) * nodes);
-    int64_t* offset = (int64_t*)malloc(sizeof(int64_t) * (nodes + 1));
-    if (!raw || !packed[0] || !packed[1] || !mids[0] || !mids[1] || !count || !offset) failed = 1;
-    if (failed) snprintf(err, errlen, "distribute: out of memory");
-    for (int k = 0; k < 2 && mids[k]; k++)
-      for (int n = 0; n < nodes; n++) mids[k][n] = -1;
-    long got = 0;
-    if (!failed && total > 0) {
-      got = source_read(&src, raw, total < DIST_LARGE_GROUP ? (long)total : DIST_LARGE_GROUP, err, errlen);
-      if (got <= 0) failed = 1;
-    }
-    int64_t first = 0;
-    int cur = 0;
-    while (!failed && first < total) {
-      /* the sends from this buffer two chunks ago must be done before it is overwritten */
-      for (int n = 1; n < nodes; n++)
-        if (mids[cur][n] >= 0) { msgwait(mids[cur][n]); mids[cur][n] = -1; }
-      for (int n = 0; n < nodes; n++) count[n] = 0;
-      for (long k = 0; k < got; k++) count[distribute_owner(mode, first + k, total, nodes)]++;
-      offset[0] = 0;
-      for (int n = 0; n < nodes; n++) offset[n + 1] = offset[n] + count[n];
-      for (int n = 0; n < nodes; n++) count[n] = 0;
-      for (long k = 0; k < got; k++) {
-        int n = distribute_owner(mode, first + k, total, nodes);
-        packed[cur][offset[n] + count[n]++] = raw[k];
-      }
-      memcpy(local->tris + filled, packed[cur] + offset[0], (size_t)count[0] * sizeof(Triangle));
-      filled += count[0];
-      for (int n = 1; n < nodes; n++) {
-        if (count[n] == 0) continue;
-        mids[cur][n] = isend(MSG_DIST_DATA, packed[cur] + offset[n], (long)(count[n] * sizeof(Triangle)), n, 0);
-        stats->messages_sent++;
-        stats->bytes_sent += count[n] * (int64_t)sizeof(Triangle);
-      }
-      first += got;
-      if (first < total) {
-        int64_t left = total - first;
-        got = source_read(&src, raw, left < DIST_LARGE_GROUP ? (long)left : DIST_LARGE_GROUP, err, errlen);
-        if (got <= 0) {
-          if (got == 0) snprintf(err, errlen, "distribute: %s ended after %lld of %lld triangles", scene_arg,
-                                 (long long)first, (long long)total);
-          failed = 1;
-        }
-      }
-      cur ^= 1;
-    }
-    for (int k = 0; k < 2 && mids[k]; k++)
-      for (int n = 1; n < nodes; n++)
-        if (mids[k][n] >= 0) msgwait(mids[k][n]);
-    if (failed) {
-      /* tell everybody still expecting triangles to stop waiting */
-      int64_t done_upto = first;
-      for (int n = 1; n < nodes; n++)
-        if (share_of_chunk(mode, done_upto, total - done_upto, total, nodes, n) > 0) {
-          int64_t code = 1;
-          csend(MSG_DIST_ABORT, &code, sizeof code, n, 0);
-        }
-    }
-    free(raw);
-    free(packed[0]);
-    free(packed[1]);
-    free(mids[0]);
-    free(mids[1]);
-    free(count);
-    free(offset);
-  } else {
-    /* the same chunks in the same order; a message only for a non-empty share */
-    for (int64_t first = 0; first < total && !failed; first += DIST_LARGE_GROUP) {
-      int64_t n = total - first < DIST_LARGE_GROUP ? total - first : DIST_LARGE_GROUP;
-      int64_t k = share_of_chunk(mode, first, n, total, nodes, me);
-      if (k == 0) continue;
-      crecv(-1, local->tris + filled, (long)(k * sizeof(Triangle)));
-      if (infotype() == MSG_DIST_ABORT) {
-        snprintf(err, errlen, "node 0 failed while reading the scene (its message says why)");
-        failed = 1;
-        break;
-      }
-      if (infotype() != MSG_DIST_DATA || infocount() != (long)(k * sizeof(Triangle))) {
-        snprintf(err, errlen, "distribute: node %d expected %lld triangles, got type %ld of %ld bytes", me,
-                 (long long)k, infotype(), infocount());
-        failed = 1;
-        break;
-      }
-      filled += k;
-    }
-  }
+  int failed = me == 0 ? node0_send_shares(mode, scene_arg, total, &src, local, stats, err, errlen)
+                       : receive_share(mode, total, local, err, errlen);
   if (src.reader) tri_close(src.reader);
   scene_free(&memory_scene);
 

@@ -173,120 +173,117 @@ static void note_trade_option(RenderOptions* opts, const char* option) {
   if (!opts->trade_option[0]) snprintf(opts->trade_option, sizeof opts->trade_option, "%s", option);
 }
 
-int options_parse(int argc, char** argv, RenderOptions* opts, OptionHook hook, void* hook_user,
-                  char* err, size_t errlen) {
-  memset(opts, 0, sizeof *opts);
-  render_settings_default(&opts->settings);
-  opts->frames = 20;
-  opts->png_channels = 3;
-  int res = 512;
-  /* the accuracy options, applied after the loop so that their order does not matter */
-  int accurate = 0, subpixel_given = 0, bits = -1, depth = -1, mapping = -1, lighting = -1, transform = -1;
+/* What the command line chose of the accuracy trades, applied after the loop so that their
+ * order does not matter (-1: not given). */
+struct TradeChoices {
+  int accurate, subpixel_given, bits, depth, mapping, lighting, transform;
+};
+
+/* The scene, the frames, the view and the outputs. Returns the arguments used (1 or 2), 0 when
+ * the option is not one of these, -1 on a bad value (message in err). */
+static int parse_view_option(const char* o, const char* v, RenderOptions* opts, int* res, TradeChoices* tc,
+                             char* err, size_t errlen) {
+  if (!strcmp(o, "--scene")) {
+    if (copy_path(o, v, opts->scene, err, errlen)) return -1;
+  } else if (!strcmp(o, "--size-factor")) {
+    if (parse_int(o, v, 1, 1000, &opts->size_factor, err, errlen)) return -1;
+  } else if (!strcmp(o, "--frames")) {
+    if (parse_int(o, v, 1, 100000, &opts->frames, err, errlen)) return -1;
+  } else if (!strcmp(o, "--frame")) {
+    if (parse_int(o, v, 1, 100000, &opts->frame_only, err, errlen)) return -1;
+  } else if (!strcmp(o, "--res")) {
+    if (parse_int(o, v, RENDER_MIN_RES, RENDER_MAX_RES, res, err, errlen)) return -1;
+  } else if (!strcmp(o, "--png")) {
+    if (copy_path(o, v, opts->png_pattern, err, errlen)) return -1;
+    char name[OPTIONS_PATH_LEN];
+    int has_number;
+    if (options_png_name(opts->png_pattern, 1, name, sizeof name, &has_number, err, errlen)) return -1;
+  } else if (!strcmp(o, "--png-channels")) {
+    if (parse_int(o, v, 3, 4, &opts->png_channels, err, errlen)) return -1;
+  } else if (!strcmp(o, "--view-json")) {
+    if (copy_path(o, v, opts->view_json, err, errlen)) return -1;
+  } else if (!strcmp(o, "--subpixel")) {
+    tc->subpixel_given = 1;
+    if (v && !strcmp(v, "keep"))
+      opts->settings.subpixel_mode = SUBPIXEL_KEEP;
+    else if (v && !strcmp(v, "discard"))
+      opts->settings.subpixel_mode = SUBPIXEL_DISCARD;
+    else {
+      snprintf(err, errlen, "--subpixel: '%s' is not keep or discard", v ? v : "");
+      return -1;
+    }
+  } else if (!strcmp(o, "--cull")) {
+    if (v && !strcmp(v, "on"))
+      opts->settings.cull_backfaces = 1;
+    else if (v && !strcmp(v, "off"))
+      opts->settings.cull_backfaces = 0;
+    else {
+      snprintf(err, errlen, "--cull: '%s' is not on or off", v ? v : "");
+      return -1;
+    }
+  } else if (!strcmp(o, "--lights")) {
+    if (v && !strcmp(v, "first"))
+      opts->settings.lights = 1;
+    else if (v && !strcmp(v, "all"))
+      opts->settings.lights = RENDER_LIGHTS_ALL;
+    else if (parse_int(o, v, 1, RENDER_MAX_LIGHTS, &opts->settings.lights, err, errlen))
+      return -1;
+  } else if (!strcmp(o, "--zoom-start")) {
+    if (parse_float(o, v, &opts->settings.zoom_start, err, errlen)) return -1;
+    if (!(opts->settings.zoom_start >= 1.0f / 64.0f && opts->settings.zoom_start <= 64.0f)) {
+      snprintf(err, errlen, "--zoom-start: %s out of range (1/64 to 64)", v);
+      return -1;
+    }
+  } else if (!strcmp(o, "--zoom-end")) {
+    if (parse_float(o, v, &opts->settings.zoom_end, err, errlen)) return -1;
+    if (!(opts->settings.zoom_end >= 1.0f / 64.0f && opts->settings.zoom_end <= 64.0f)) {
+      snprintf(err, errlen, "--zoom-end: %s out of range (1/64 to 64)", v);
+      return -1;
+    }
+  } else if (!strcmp(o, "--quiet")) {
+    opts->quiet = 1;
+    return 1;
+  } else {
+    return 0;
+  }
+  return 2;
+}
+
+/* The accuracy trades (docs/ACCURACY.md): as parse_view_option. */
+static int parse_trade_option(const char* o, const char* v, RenderOptions* opts, TradeChoices* tc, char* err,
+                              size_t errlen) {
   static const char* const depth_words[] = {"double", "float", "24", "16"}; /* AccDepthFormat order */
   static const char* const mapping_words[] = {"standard", "reversed"};
   static const char* const lighting_words[] = {"vertex", "pixel"};
   static const char* const transform_words[] = {"double", "float", "eye-relative"};
-  for (int i = 1; i < argc; i++) {
-    const char* o = argv[i];
-    const char* v = i + 1 < argc ? argv[i + 1] : NULL;
-    int used = 2;
-    if (!strcmp(o, "--help") || !strcmp(o, "-h")) {
-      options_usage(stdout, argv[0]);
-      return 1;
-    } else if (!strcmp(o, "--scene")) {
-      if (copy_path(o, v, opts->scene, err, errlen)) return -1;
-    } else if (!strcmp(o, "--size-factor")) {
-      if (parse_int(o, v, 1, 1000, &opts->size_factor, err, errlen)) return -1;
-    } else if (!strcmp(o, "--frames")) {
-      if (parse_int(o, v, 1, 100000, &opts->frames, err, errlen)) return -1;
-    } else if (!strcmp(o, "--frame")) {
-      if (parse_int(o, v, 1, 100000, &opts->frame_only, err, errlen)) return -1;
-    } else if (!strcmp(o, "--res")) {
-      if (parse_int(o, v, RENDER_MIN_RES, RENDER_MAX_RES, &res, err, errlen)) return -1;
-    } else if (!strcmp(o, "--png")) {
-      if (copy_path(o, v, opts->png_pattern, err, errlen)) return -1;
-      char name[OPTIONS_PATH_LEN];
-      int has_number;
-      if (options_png_name(opts->png_pattern, 1, name, sizeof name, &has_number, err, errlen)) return -1;
-    } else if (!strcmp(o, "--png-channels")) {
-      if (parse_int(o, v, 3, 4, &opts->png_channels, err, errlen)) return -1;
-    } else if (!strcmp(o, "--view-json")) {
-      if (copy_path(o, v, opts->view_json, err, errlen)) return -1;
-    } else if (!strcmp(o, "--subpixel")) {
-      subpixel_given = 1;
-      if (v && !strcmp(v, "keep"))
-        opts->settings.subpixel_mode = SUBPIXEL_KEEP;
-      else if (v && !strcmp(v, "discard"))
-        opts->settings.subpixel_mode = SUBPIXEL_DISCARD;
-      else {
-        snprintf(err, errlen, "--subpixel: '%s' is not keep or discard", v ? v : "");
-        return -1;
-      }
-    } else if (!strcmp(o, "--cull")) {
-      if (v && !strcmp(v, "on"))
-        opts->settings.cull_backfaces = 1;
-      else if (v && !strcmp(v, "off"))
-        opts->settings.cull_backfaces = 0;
-      else {
-        snprintf(err, errlen, "--cull: '%s' is not on or off", v ? v : "");
-        return -1;
-      }
-    } else if (!strcmp(o, "--lights")) {
-      if (v && !strcmp(v, "first"))
-        opts->settings.lights = 1;
-      else if (v && !strcmp(v, "all"))
-        opts->settings.lights = RENDER_LIGHTS_ALL;
-      else if (parse_int(o, v, 1, RENDER_MAX_LIGHTS, &opts->settings.lights, err, errlen))
-        return -1;
-    } else if (!strcmp(o, "--zoom-start")) {
-      if (parse_float(o, v, &opts->settings.zoom_start, err, errlen)) return -1;
-      if (!(opts->settings.zoom_start >= 1.0f / 64.0f && opts->settings.zoom_start <= 64.0f)) {
-        snprintf(err, errlen, "--zoom-start: %s out of range (1/64 to 64)", v);
-        return -1;
-      }
-    } else if (!strcmp(o, "--zoom-end")) {
-      if (parse_float(o, v, &opts->settings.zoom_end, err, errlen)) return -1;
-      if (!(opts->settings.zoom_end >= 1.0f / 64.0f && opts->settings.zoom_end <= 64.0f)) {
-        snprintf(err, errlen, "--zoom-end: %s out of range (1/64 to 64)", v);
-        return -1;
-      }
-    } else if (!strcmp(o, "--accurate")) {
-      accurate = 1;
-      note_trade_option(opts, o);
-      used = 1;
-    } else if (!strcmp(o, "--subpixel-bits")) {
-      if (parse_int(o, v, 0, 16, &bits, err, errlen)) return -1;
-      note_trade_option(opts, o);
-    } else if (!strcmp(o, "--depth")) {
-      depth = parse_choice(o, v, depth_words, 4, "float, 24, 16 or double", err, errlen);
-      if (depth < 0) return -1;
-      note_trade_option(opts, o);
-    } else if (!strcmp(o, "--depth-mapping")) {
-      mapping = parse_choice(o, v, mapping_words, 2, "standard or reversed", err, errlen);
-      if (mapping < 0) return -1;
-      note_trade_option(opts, o);
-    } else if (!strcmp(o, "--lighting")) {
-      lighting = parse_choice(o, v, lighting_words, 2, "vertex or pixel", err, errlen);
-      if (lighting < 0) return -1;
-      note_trade_option(opts, o);
-    } else if (!strcmp(o, "--transform")) {
-      transform = parse_choice(o, v, transform_words, 3, "float, double or eye-relative", err, errlen);
-      if (transform < 0) return -1;
-      note_trade_option(opts, o);
-    } else if (!strcmp(o, "--quiet")) {
-      opts->quiet = 1;
-      used = 1;
-    } else {
-      int r = hook ? hook(o, v, hook_user, err, errlen) : 0;
-      if (r < 0) return -1;
-      if (r == 0) {
-        snprintf(err, errlen, "unknown option '%s' (see --help)", o);
-        return -1;
-      }
-      used = r;
-    }
-    i += used - 1;
+  int used = 2;
+  if (!strcmp(o, "--accurate")) {
+    tc->accurate = 1;
+    used = 1;
+  } else if (!strcmp(o, "--subpixel-bits")) {
+    if (parse_int(o, v, 0, 16, &tc->bits, err, errlen)) return -1;
+  } else if (!strcmp(o, "--depth")) {
+    tc->depth = parse_choice(o, v, depth_words, 4, "float, 24, 16 or double", err, errlen);
+    if (tc->depth < 0) return -1;
+  } else if (!strcmp(o, "--depth-mapping")) {
+    tc->mapping = parse_choice(o, v, mapping_words, 2, "standard or reversed", err, errlen);
+    if (tc->mapping < 0) return -1;
+  } else if (!strcmp(o, "--lighting")) {
+    tc->lighting = parse_choice(o, v, lighting_words, 2, "vertex or pixel", err, errlen);
+    if (tc->lighting < 0) return -1;
+  } else if (!strcmp(o, "--transform")) {
+    tc->transform = parse_choice(o, v, transform_words, 3, "float, double or eye-relative", err, errlen);
+    if (tc->transform < 0) return -1;
+  } else {
+    return 0;
   }
+  note_trade_option(opts, o);
+  return used;
+}
+
+/* What no single option can check: a scene given, the frame inside the run, every frame's PNG
+ * name fitting (the last frame's, with the most digits, as well as frame 1's). 0, or -1. */
+static int check_options(const RenderOptions* opts, char* err, size_t errlen) {
   if (!opts->scene[0]) {
     snprintf(err, errlen, "no scene: --scene FILE|NAME is required (see --help)");
     return -1;
@@ -296,35 +293,66 @@ int options_parse(int argc, char** argv, RenderOptions* opts, OptionHook hook, v
     return -1;
   }
   if (opts->png_pattern[0]) {
-    /* every frame's name must fit, the last frame's (the most digits) as well as frame 1's */
     char name[OPTIONS_PATH_LEN];
     int has_number;
     const int last = opts->frame_only ? opts->frame_only : opts->frames;
     if (options_png_name(opts->png_pattern, last, name, sizeof name, &has_number, err, errlen)) return -1;
   }
-  opts->settings.width = opts->settings.height = res;
+  return 0;
+}
 
-  /* the trades: the fast pipeline's (render_settings_default), or with --accurate the
-   * reference's; then each trade option switches its own */
-  AccuracyConfig* t = &opts->settings.trades;
-  if (accurate) {
+/* The trades: the fast pipeline's (render_settings_default), or with --accurate the
+ * reference's; then each trade option switches its own. */
+static void apply_trades(RenderSettings* settings, const TradeChoices* tc) {
+  AccuracyConfig* t = &settings->trades;
+  if (tc->accurate) {
     memset(t, 0, sizeof *t);
     t->depth_format = ACC_DEPTH_DOUBLE;
     t->per_pixel_lighting = 1;
   }
-  if (bits >= 0) t->subpixel_bits = bits;
-  if (depth >= 0) t->depth_format = depth;
-  if (mapping >= 0) t->depth_reversed = mapping;
-  if (lighting >= 0) t->per_pixel_lighting = lighting;
-  if (transform >= 0) {
-    t->float_transform = transform != 0;
-    t->eye_relative = transform == 2;
+  if (tc->bits >= 0) t->subpixel_bits = tc->bits;
+  if (tc->depth >= 0) t->depth_format = tc->depth;
+  if (tc->mapping >= 0) t->depth_reversed = tc->mapping;
+  if (tc->lighting >= 0) t->per_pixel_lighting = tc->lighting;
+  if (tc->transform >= 0) {
+    t->float_transform = tc->transform != 0;
+    t->eye_relative = tc->transform == 2;
   }
-  if (subpixel_given || !accurate) t->subpixel_discard = opts->settings.subpixel_mode == SUBPIXEL_DISCARD;
-  opts->settings.subpixel_mode = t->subpixel_discard ? SUBPIXEL_DISCARD : SUBPIXEL_KEEP;
+  if (tc->subpixel_given || !tc->accurate) t->subpixel_discard = settings->subpixel_mode == SUBPIXEL_DISCARD;
+  settings->subpixel_mode = t->subpixel_discard ? SUBPIXEL_DISCARD : SUBPIXEL_KEEP;
   /* RenderSettings::accurate means the reference, every trade off */
-  opts->settings.accurate = t->subpixel_bits == 0 && !t->subpixel_discard && t->depth_format == ACC_DEPTH_DOUBLE &&
-                            !t->depth_reversed && t->per_pixel_lighting && !t->float_transform && !t->eye_relative;
+  settings->accurate = t->subpixel_bits == 0 && !t->subpixel_discard && t->depth_format == ACC_DEPTH_DOUBLE &&
+                       !t->depth_reversed && t->per_pixel_lighting && !t->float_transform && !t->eye_relative;
+}
+
+int options_parse(int argc, char** argv, RenderOptions* opts, OptionHook hook, void* hook_user,
+                  char* err, size_t errlen) {
+  memset(opts, 0, sizeof *opts);
+  render_settings_default(&opts->settings);
+  opts->frames = 20;
+  opts->png_channels = 3;
+  int res = 512;
+  TradeChoices tc = {0, 0, -1, -1, -1, -1, -1};
+  for (int i = 1; i < argc; i++) {
+    const char* o = argv[i];
+    const char* v = i + 1 < argc ? argv[i + 1] : NULL;
+    if (!strcmp(o, "--help") || !strcmp(o, "-h")) {
+      options_usage(stdout, argv[0]);
+      return 1;
+    }
+    int used = parse_view_option(o, v, opts, &res, &tc, err, errlen);
+    if (used == 0) used = parse_trade_option(o, v, opts, &tc, err, errlen);
+    if (used == 0 && hook) used = hook(o, v, hook_user, err, errlen);
+    if (used < 0) return -1;
+    if (used == 0) {
+      snprintf(err, errlen, "unknown option '%s' (see --help)", o);
+      return -1;
+    }
+    i += used - 1;
+  }
+  if (check_options(opts, err, errlen) != 0) return -1;
+  opts->settings.width = opts->settings.height = res;
+  apply_trades(&opts->settings, &tc);
   return 0;
 }
 

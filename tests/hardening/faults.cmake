@@ -99,21 +99,21 @@ hard_kill(in_wait.bs bs kill-in-wait:1:6)
 # a composition message 4 bytes short: the active-pixel messages of DPF, DPFL, DPFS and DPFSL
 # carry a pixel count (pixel_queue.h) that pixel_msg_count checks against the length
 function(hard_truncate name scheme fault regex)
-  hard_job(NAME fault.truncate.${name} NP 4 EXIT 1 REGEX "${regex}" ONCE "compose: message type"
+  hard_job(NAME fault.truncate.${name} NP 4 EXIT 1 REGEX "${regex}" ONCE "compose: node [0-9]+: message type"
            FORBID "pixels differ|summary:" ENVIRONMENT NX_FAULT=${fault}
            ABSENT ${FAULT_TMP}/t_${name}.json
            COMMAND ${SL} ${FAULT_RUN} --scheme ${scheme} ${ARGN} --report ${FAULT_TMP}/t_${name}.json)
 endfunction()
 # (an empty last message is a bare 12-byte header: cut to 8, it is shorter than its header)
-set(short "(: [0-9]+ pixels do not fill its [0-9]+ bytes| is [0-9]+ bytes, shorter than its header)")
-hard_truncate(dpf.phase1 dpf truncate:1:${T_DPF1} "compose: message type ${T_DPF1} from node 1${short}")
-hard_truncate(dpf.phase2 dpf truncate:1:${T_DPF2} "compose: message type ${T_DPF2} from node 1${short}")
-hard_truncate(dpfl.phase1 dpfl truncate:2:${T_DPF1} "compose: message type ${T_DPF1} from node 2${short}")
-hard_truncate(dpfl.phase2 dpfl truncate:2:${T_DPF2} "compose: message type ${T_DPF2} from node 2${short}")
-hard_truncate(dpfs.a dpfs truncate:1:${T_DPFS_A} "compose: message type ${T_DPFS_A} from node 1${short}")
-hard_truncate(dpfs.b dpfs truncate:1:${T_DPFS_B} "compose: message type ${T_DPFS_B} from node 1${short}")
-hard_truncate(dpfsl.a dpfsl truncate:3:${T_DPFS_A} "compose: message type ${T_DPFS_A} from node 3${short}")
-hard_truncate(dpfsl.b dpfsl truncate:3:${T_DPFS_B} "compose: message type ${T_DPFS_B} from node 3${short}")
+set(short ": ([0-9]+ pixels do not fill its [0-9]+ bytes|[0-9]+ bytes, shorter than its header)")
+hard_truncate(dpf.phase1 dpf truncate:1:${T_DPF1} "compose: node [0-9]+: message type ${T_DPF1} from node 1${short}")
+hard_truncate(dpf.phase2 dpf truncate:1:${T_DPF2} "compose: node [0-9]+: message type ${T_DPF2} from node 1${short}")
+hard_truncate(dpfl.phase1 dpfl truncate:2:${T_DPF1} "compose: node [0-9]+: message type ${T_DPF1} from node 2${short}")
+hard_truncate(dpfl.phase2 dpfl truncate:2:${T_DPF2} "compose: node [0-9]+: message type ${T_DPF2} from node 2${short}")
+hard_truncate(dpfs.a dpfs truncate:1:${T_DPFS_A} "compose: node [0-9]+: message type ${T_DPFS_A} from node 1${short}")
+hard_truncate(dpfs.b dpfs truncate:1:${T_DPFS_B} "compose: node [0-9]+: message type ${T_DPFS_B} from node 1${short}")
+hard_truncate(dpfsl.a dpfsl truncate:3:${T_DPFS_A} "compose: node [0-9]+: message type ${T_DPFS_A} from node 3${short}")
+hard_truncate(dpfsl.b dpfsl truncate:3:${T_DPFS_B} "compose: node [0-9]+: message type ${T_DPFS_B} from node 3${short}")
 
 # a stray copy of the next stage's type, longer than that stage's receive. Node 0's stage-2
 # receive takes whichever of the copy (from node 1) and node 2's own message it finds first; node 2
@@ -143,7 +143,7 @@ hard_uses(ppb_checks compose/compose_ppb.cpp portion_msg_check)
 hard_uses(gather_checks compose/gather.cpp portion_msg_check)
 hard_uses(dpf_checks compose/compose_dpf.cpp pixel_msg_check_sender)
 hard_uses(stray_checks sortlast/sortlast.cpp compose_leftover_check)
-set(portion_short "compose: node [0-9]+: message type [0-9]+ from node [0-9]+ is [0-9]+ bytes(. expected [0-9]+ bytes| with a header no message of this step has)")
+set(portion_short "compose: node [0-9]+: message type [0-9]+ from node [0-9]+: [0-9]+ bytes(. expected [0-9]+ bytes| with a header no message of this step has)")
 function(hard_bad_message name mesh scheme fault regex)
   # (the messages hold a ';', which would split a list of matches: ONCE counts their heads)
   hard_job(NAME fault.${name} NP 4 EXIT 1 REGEX "${regex}"
@@ -170,7 +170,7 @@ if(gather_checks)
   # node 0 takes whichever of the stray copy (from node 1) and node 2's own message comes first:
   # the copy fails the length and sender check, or it is left over after the frame
   hard_bad_message(stray.gather.x 1x4 dpf stray:1:${T_GATHER_X}
-                   "compose: node 0: message type 1070002 from node 1 is [0-9]+ bytes. expected [0-9]+ bytes from node 2|node 0: a stray message after frame 1: type 1070002 from node 1")
+                   "compose: node 0: message type 1070002 from node 1: [0-9]+ bytes. expected [0-9]+ bytes from node 2|node 0: a stray message after frame 1: type 1070002 from node 1")
 endif()
 if(dpf_checks)
   # (as in the gather: the copy is caught by the sender check, or left over after the frame)

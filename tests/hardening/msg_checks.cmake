@@ -10,14 +10,14 @@ set(MC $<TARGET_FILE:test_msg_checks>)
 delta_add_mpi_test(NAME hardening.msg_checks.ok NP 2 TIMEOUT 60 COMMAND ${MC} ok)
 set_tests_properties(hardening.msg_checks.ok PROPERTIES LABELS "hardening;mpi")
 hard_job(NAME msg_checks.short NP 2 EXIT 1 ONCE "compose: node 0"
-         REGEX "compose: node 0: message type 1010001 from node 1 is 60 bytes; expected 64 bytes from node 1"
+         REGEX "compose: node 0: message type 1010001 from node 1: 60 bytes; expected 64 bytes from node 1"
          COMMAND ${MC} short)
 hard_job(NAME msg_checks.sender NP 2 EXIT 1 ONCE "compose: node 0"
-         REGEX "compose: node 0: message type 1010001 from node 1 is 64 bytes; expected 64 bytes from node 2"
+         REGEX "compose: node 0: message type 1010001 from node 1: 64 bytes; expected 64 bytes from node 2"
          COMMAND ${MC} sender)
 hard_job(NAME msg_checks.stray NP 2 EXIT 1 ONCE "a stray message"
          REGEX "test_msg_checks: node 0: a stray message after frame 1: type 1010002 from node 1, 64 bytes"
          COMMAND ${MC} stray)
 hard_job(NAME msg_checks.count NP 2 EXIT 1 ONCE "do not fill"
-         REGEX "compose: message type 1010001 from node 1: 3 pixels do not fill its 36 bytes"
+         REGEX "compose: node 0: message type 1010001 from node 1: 3 pixels do not fill its 36 bytes"
          COMMAND ${MC} count)

@@ -1,0 +1,136 @@
+/* sortlast_options.cpp: the sort-last renderer's own command-line options (sortlast.h), parsed
+ * through options.h's hook for the options the one-node renderer does not know. */
+#include "sortlast.h"
+
+#include <errno.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "distribute.h"
+
+void sortlast_options_default(SortlastOptions* so) {
+  memset(so, 0, sizeof *so);
+  so->scheme = SCHEME_DPFSL;
+  so->distribute = DIST_GROUP_INTERLEAVE;
+  so->buffer_bytes = COMPOSE_DEFAULT_BUFFER_BYTES;
+  so->poll_every = COMPOSE_DEFAULT_POLL_EVERY;
+}
+
+void sortlast_usage(FILE* f) {
+  fprintf(f,
+          "on N nodes (mpirun -np N), the sort-last options (sections 3.1, 4, 5):\n"
+          "  --scheme bs|pp|ppb|dpf|dpfl|dpfs|dpfsl  image composition scheme (default dpfsl)\n"
+          "  --mesh RxC            logical mesh, R * C = N (default: the most square, 16x32 for 512)\n"
+          "  --distribute interleave|group|group-interleave  (default group-interleave)\n"
+          "  --buffer-bytes N      DPFS/DPFSL A- and B-type buffer size (default %d)\n"
+          "  --poll-every N        DPFS/DPFSL: check for messages every N triangles (default %d)\n"
+          "  --report FILE.json    per frame and node: Rend, Comp, messages, bytes, pixels\n"
+          "  --check               render each frame on node 0 alone too; exit 1 on any difference\n"
+          "  --dump-subimages DIR  each node's Z-buffer before composition as DIR/rank-NNN.zc\n"
+          "  --cost-scales T,F     simulated Delta only: the i860 cost model's per-triangle and\n"
+          "                        per-fragment factors instead of the calibrated ones\n"
+          "                        (bench/calibrate_i860.py; docs/COST_MODEL.md)\n",
+          COMPOSE_DEFAULT_BUFFER_BYTES, COMPOSE_DEFAULT_POLL_EVERY);
+}
+
+static int hook_int(const char* option, const char* value, long lo, long hi, int* out, char* err,
+                    size_t errlen) {
+  if (!value) {
+    snprintf(err, errlen, "%s needs a value", option);
+    return -1;
+  }
+  char* end = NULL;
+  errno = 0;
+  long v = strtol(value, &end, 10);
+  if (errno || end == value || *end) {
+    snprintf(err, errlen, "%s: '%s' is not an integer", option, value);
+    return -1;
+  }
+  if (v < lo || v > hi) {
+    snprintf(err, errlen, "%s: %ld out of range (%ld to %ld)", option, v, lo, hi);
+    return -1;
+  }
+  *out = (int)v;
+  return 2;
+}
+
+static int hook_text(const char* option, const char* value, char* out, size_t outlen, char* err,
+                     size_t errlen) {
+  if (!value || !*value) {
+    snprintf(err, errlen, "%s needs a value", option);
+    return -1;
+  }
+  if (strlen(value) >= outlen) {
+    snprintf(err, errlen, "%s: value longer than %zu characters", option, outlen - 1);
+    return -1;
+  }
+  strcpy(out, value);
+  return 2;
+}
+
+int sortlast_option_hook(const char* o, const char* v, void* user, char* err, size_t errlen) {
+  SortlastOptions* so = (SortlastOptions*)user;
+  int used = 0;
+  if (strcmp(o, "--scheme") == 0) {
+    if (!v) {
+      snprintf(err, errlen, "--scheme needs a value");
+      return -1;
+    }
+    so->scheme = compose_scheme_parse(v);
+    if (so->scheme < 0) {
+      snprintf(err, errlen, "--scheme: '%s' is not one of bs, pp, ppb, dpf, dpfl, dpfs, dpfsl", v);
+      return -1;
+    }
+    used = 2;
+  } else if (strcmp(o, "--mesh") == 0) {
+    used = hook_text(o, v, so->mesh, sizeof so->mesh, err, errlen);
+  } else if (strcmp(o, "--distribute") == 0) {
+    if (!v) {
+      snprintf(err, errlen, "--distribute needs a value");
+      return -1;
+    }
+    so->distribute = distribute_mode_parse(v);
+    if (so->distribute < 0) {
+      snprintf(err, errlen, "--distribute: '%s' is not one of interleave, group, group-interleave", v);
+      return -1;
+    }
+    used = 2;
+  } else if (strcmp(o, "--buffer-bytes") == 0) {
+    used = hook_int(o, v, COMPOSE_MIN_BUFFER_BYTES, COMPOSE_MAX_BUFFER_BYTES, &so->buffer_bytes, err, errlen);
+  } else if (strcmp(o, "--poll-every") == 0) {
+    used = hook_int(o, v, 1, 1000000000L, &so->poll_every, err, errlen);
+  } else if (strcmp(o, "--report") == 0) {
+    used = hook_text(o, v, so->report, sizeof so->report, err, errlen);
+  } else if (strcmp(o, "--dump-subimages") == 0) {
+    used = hook_text(o, v, so->dump_dir, sizeof so->dump_dir, err, errlen);
+  } else if (strcmp(o, "--cost-scales") == 0) {
+    if (!v) {
+      snprintf(err, errlen, "--cost-scales needs a value (T,F)");
+      return -1;
+    }
+    char* end = NULL;
+    errno = 0;
+    double t = strtod(v, &end);
+    double f = -1;
+    if (!errno && end != v && *end == ',') {
+      const char* second = end + 1;
+      f = strtod(second, &end);
+      if (errno || end == second || *end) f = -1;
+    } else {
+      t = -1;
+    }
+    if (!(t > 0 && t < 1e6 && f > 0 && f < 1e6)) {
+      snprintf(err, errlen, "--cost-scales: '%s' is not two positive numbers T,F", v);
+      return -1;
+    }
+    so->cost_scales[0] = t;
+    so->cost_scales[1] = f;
+    used = 2;
+  } else if (strcmp(o, "--check") == 0) {
+    so->check = 1;
+    used = 1;
+  }
+  if (used > 0) so->any_given = 1;
+  return used;
+}
