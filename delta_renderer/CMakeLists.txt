@@ -8,7 +8,7 @@
 #   io/        delta_io            PNG, the view JSON, output files
 #   sim/       delta_sim           the simulated Delta's i860 cost model
 #   sortlast/  delta_sortlast_core §3.1's distribution, the N-node frame driver, the options
-#   programs/  delta_render, delta_sortlast, delta_accuracy, imgdiff (built into this folder)
+#   programs/  delta_render, delta_sortlast, delta_compose, delta_accuracy, imgdiff (built into this folder)
 add_subdirectory(pixel)
 add_subdirectory(compose)
 add_subdirectory(render)
@@ -29,6 +29,11 @@ endif()
 
 add_executable(delta_sortlast${DELTA_SUFFIX} ${PROGRAMS_DIR}/sortlast_main.cpp)
 target_link_libraries(delta_sortlast${DELTA_SUFFIX} PRIVATE delta_sortlast_core)
+
+# delta_compose: the compositor on sub-image files (the library delta_compose, compose/delta_compose.h)
+add_executable(delta_compose_program${DELTA_SUFFIX} ${PROGRAMS_DIR}/compose_main.cpp)
+set_target_properties(delta_compose_program${DELTA_SUFFIX} PROPERTIES OUTPUT_NAME delta_compose${DELTA_SUFFIX})
+target_link_libraries(delta_compose_program${DELTA_SUFFIX} PRIVATE delta_compose delta_io)
 
 if(NOT DELTA_SMPI)
   add_executable(imgdiff ${PROGRAMS_DIR}/imgdiff.cpp)

@@ -326,6 +326,18 @@ void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels
   for (int64_t t = 0; t < pixels; t++) acc[t] = pixel_min(acc[t], subimage[t]);
 }
 
+int64_t compose_keys_from_depth_rgba(const float* depth, const uint8_t* rgba, int64_t pixels, pixel_t* out) {
+  for (int64_t t = 0; t < pixels; t++) {
+    float z = depth[t];
+    if (!(z >= 0.0f && z <= 1.0f)) return t; /* NaN too */
+    z += 0.0f;                               /* -0 to +0: the key orders by the bits */
+    uint32_t c;
+    memcpy(&c, rgba + 4 * t, 4);
+    out[t] = z == 1.0f ? PIXEL_EMPTY : pixel_make(z, c);
+  }
+  return -1;
+}
+
 int64_t compose_count_active(const pixel_t* zbuf, int64_t pixels) {
   int64_t n = 0;
   for (int64_t t = 0; t < pixels; t++) n += zbuf[t] != PIXEL_EMPTY;

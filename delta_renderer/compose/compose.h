@@ -198,6 +198,11 @@ static inline void compose_charge(ComposeContext* ctx) {
 /* The serial reference: out = the pixel-wise minimum of count sub-images. */
 void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels);
 
+/* Another renderer's image as keys: depth (window depth in [0, 1], 1.0 = nothing drawn) and RGBA
+ * bytes per pixel into out, PIXEL_EMPTY where the depth is 1.0. Returns -1, or the index of the
+ * first pixel whose depth is NaN or outside [0, 1] (-0 counts as 0). */
+int64_t compose_keys_from_depth_rgba(const float* depth, const uint8_t* rgba, int64_t pixels, pixel_t* out);
+
 /* Active (non-empty) pixels of an image. */
 int64_t compose_count_active(const pixel_t* zbuf, int64_t pixels);
 

@@ -209,6 +209,16 @@ static int run_allocate(SortlastRun* r) {
     snprintf(err, errlen, "--dump-subimages: cannot create %s: %s", so->dump_dir, strerror(errno));
     failed = 1;
   }
+  if (!failed && so->dump_dir[0] && me == 0) { /* what the rank files do not say (delta_compose reads it) */
+    SubimageMeta meta;
+    meta.width = settings->width;
+    meta.height = settings->height;
+    uint8_t bg[3];
+    image_background_rgb8(r->local.background, bg);
+    for (int k = 0; k < 3; k++) meta.background[k] = bg[k];
+    meta.ranks = nodes;
+    if (subimage_meta_write(so->dump_dir, &meta, err, errlen) != 0) failed = 1;
+  }
   if (!failed && me == 0 && so->report[0] && output_probe(so->report, err, errlen) != 0) {
     fprintf(stderr, "%s: --report: %s\n", r->program, err);
     failed = 2;

@@ -17,6 +17,34 @@ foreach(np 1 2 3 4 6 8)
 endforeach()
 delta_add_mpi_test(NAME compose.contract.big.np4 NP 4 TIMEOUT 150 COMMAND $<TARGET_FILE:compose_contract> --big)
 
+# delta_compose on dumped sub-images: every scene at 2, 3 and 4 ranks, every scheme, against the
+# one-node render byte for byte; and its bad input.
+string(REPLACE ";" "|" DC_MPIFLAGS "${DELTA_MPIRUN_FLAGS}") # one argument through the list below
+set(DC_ARGS -DRENDER=$<TARGET_FILE:delta_render> -DCOMPOSE=$<TARGET_FILE:delta_compose_program>
+            -DMPIEXEC=${DELTA_MPIEXEC} -DMPIFLAGS=${DC_MPIFLAGS})
+foreach(scene tetra teapot lattice tree mountain)
+  foreach(np 2 3 4)
+    add_test(NAME compose.dump.${scene}.np${np}
+             COMMAND ${CMAKE_COMMAND} ${DC_ARGS} -DSCENE=${scene} -DNP=${np}
+                     -DOUT=${CMAKE_CURRENT_BINARY_DIR}/dump_${scene}_${np} -P ${COMPOSE_TEST_DIR}/dump_compose.cmake)
+    set_tests_properties(compose.dump.${scene}.np${np} PROPERTIES TIMEOUT 300 LABELS mpi)
+  endforeach()
+endforeach()
+add_test(NAME compose.bad_input COMMAND ${CMAKE_COMMAND} ${DC_ARGS} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad_input
+                                        -P ${COMPOSE_TEST_DIR}/compose_bad_input.cmake)
+set_tests_properties(compose.bad_input PROPERTIES TIMEOUT 300 LABELS "mpi;hardening")
+
+# The compositor installed and used by another project (docs/examples), not under the sanitizers
+# (an instrumented library cannot link into the example's plain build).
+if(NOT DELTA_SANITIZE)
+  add_test(NAME compose.install_consumer
+           COMMAND ${CMAKE_COMMAND} -DBUILD=${PROJECT_BINARY_DIR} -DSRC=${PROJECT_SOURCE_DIR}
+                   -DOUT=${CMAKE_CURRENT_BINARY_DIR}/install_consumer -DCC=${CMAKE_C_COMPILER}
+                   -DMPIEXEC=${DELTA_MPIEXEC} "-DMPIFLAGS=${DELTA_MPIRUN_FLAGS}"
+                   -P ${COMPOSE_TEST_DIR}/install_consumer.cmake)
+  set_tests_properties(compose.install_consumer PROPERTIES TIMEOUT 300 LABELS mpi)
+endif()
+
 add_executable(compose_distribute_test distribute_test.cpp)
 target_link_libraries(compose_distribute_test PRIVATE delta_sortlast_core spd)
 foreach(np 1 3 4)

@@ -5,7 +5,7 @@ execute_process(COMMAND ${MAKE} -f Makefile.legacy BUILD=${OUT} -j2
 if(NOT rc EQUAL 0)
   message(FATAL_ERROR "make -f Makefile.legacy failed (${rc}):\n${out}\n${err}")
 endif()
-foreach(p delta_render delta_sortlast imgdiff spdgen spdstat nx_pingpong nx_hostcost)
+foreach(p delta_render delta_sortlast delta_compose imgdiff spdgen spdstat nx_pingpong nx_hostcost)
   if(NOT EXISTS ${OUT}/${p})
     message(FATAL_ERROR "Makefile.legacy did not build ${p}")
   endif()
