@@ -3,6 +3,7 @@
 add_library(spd STATIC
   scene.cpp
   spd_util.cpp
+  safe_output.cpp
   tri_format.cpp
   nff_read.cpp
   nff_write.cpp

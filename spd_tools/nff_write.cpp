@@ -2,6 +2,7 @@
 #include <string.h>
 
 #include "nff.h"
+#include "safe_output.h"
 #include "spd_util.h"
 
 void nff_write_header(FILE* f, const Scene* s) {
@@ -25,9 +26,9 @@ void nff_write_material(FILE* f, double r, double g, double b, double kd, double
 }
 
 int nff_write(const char* path, const Scene* s, char* err, size_t errlen) {
-  char tmp[1024];
-  FILE* f = spd_open_temp(path, tmp, sizeof tmp, "w", err, errlen);
-  if (!f) return -1;
+  SafeOutput out;
+  if (safe_output_open(&out, path, "w", err, errlen) != 0) return -1;
+  FILE* f = out.f;
   static char buf[1 << 16];
   setvbuf(f, buf, _IOFBF, sizeof buf);
   nff_write_header(f, s);
@@ -44,5 +45,5 @@ int nff_write(const char* path, const Scene* s, char* err, size_t errlen) {
     for (int v = 0; v < 3; v++)
       fprintf(f, "%.9g %.9g %.9g\n", tr->v[v][0], tr->v[v][1], tr->v[v][2]);
   }
-  return spd_close_temp(f, tmp, path, 1, err, errlen);
+  return safe_output_close(&out, 1, err, errlen);
 }

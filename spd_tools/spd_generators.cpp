@@ -6,6 +6,7 @@
 
 #include "nff.h"
 #include "spd_scenes.h"
+#include "safe_output.h"
 #include "spd_util.h"
 
 typedef void (*GenFn)(int, const SpdOptions*, Scene*, SpdSink*);
@@ -171,16 +172,10 @@ int spd_write_nff_stream(FILE* f, const char* name, int size_factor, const SpdOp
 
 int spd_write_nff(const char* path, const char* name, int size_factor, const SpdOptions* opts,
                   int tessellated, char* err, size_t errlen) {
-  char tmp[1024];
-  FILE* f = spd_open_temp(path, tmp, sizeof tmp, "w", err, errlen);
-  if (!f) return -1;
+  SafeOutput out;
+  if (safe_output_open(&out, path, "w", err, errlen) != 0) return -1;
   static char buf[1 << 16];
-  setvbuf(f, buf, _IOFBF, sizeof buf);
-  int ok = spd_write_nff_stream(f, name, size_factor, opts, tessellated, err, errlen) == 0;
-  if (!ok) {
-    fclose(f);
-    remove(tmp);
-    return -1;
-  }
-  return spd_close_temp(f, tmp, path, ok, err, errlen);
+  setvbuf(out.f, buf, _IOFBF, sizeof buf);
+  int ok = spd_write_nff_stream(out.f, name, size_factor, opts, tessellated, err, errlen) == 0;
+  return safe_output_close(&out, ok, err, errlen); /* on !ok the temporary goes, the message stays */
 }

@@ -10,6 +10,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include "safe_output.h"
 #include "spd_util.h"
 
 #if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
@@ -254,9 +255,9 @@ int tri_read(const char* path, Scene* out, char* err, size_t errlen) {
 }
 
 int tri_write(const char* path, const Scene* s, char* err, size_t errlen) {
-  char tmp[1024];
-  FILE* f = spd_open_temp(path, tmp, sizeof tmp, "wb", err, errlen);
-  if (!f) return -1;
+  SafeOutput out;
+  if (safe_output_open(&out, path, "wb", err, errlen) != 0) return -1;
+  FILE* f = out.f;
   unsigned char b[TRI_HEADER_SIZE];
   tri_encode_header(s, b);
   int ok = fwrite(b, 1, TRI_HEADER_SIZE, f) == TRI_HEADER_SIZE;
@@ -271,5 +272,5 @@ int tri_write(const char* path, const Scene* s, char* err, size_t errlen) {
     ok = fwrite(buf, TRI_RECORD_SIZE, (size_t)n, f) == (size_t)n;
   }
   free(buf);
-  return spd_close_temp(f, tmp, path, ok, err, errlen);
+  return safe_output_close(&out, ok, err, errlen);
 }

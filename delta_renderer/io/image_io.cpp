@@ -9,7 +9,7 @@
 #include <unistd.h>
 
 #include "image_io.h"
-#include "output_file.h"
+#include "safe_output.h"
 
 struct PngErrorContext {
   char* err;
@@ -31,17 +31,9 @@ int image_write_png(const char* path, const uint8_t* pixels, int width, int heig
     snprintf(err, errlen, "%s: %d channels asked for; PNG output is RGB (3) or RGBA (4)", path, channels);
     return -1;
   }
-  char* tmp = NULL;
-  int fd = output_temp_create(path, &tmp, err, errlen);
-  if (fd < 0) return -1;
-  FILE* f = fdopen(fd, "wb");
-  if (!f) {
-    snprintf(err, errlen, "%s: %s", tmp, strerror(errno));
-    close(fd);
-    unlink(tmp);
-    free(tmp);
-    return -1;
-  }
+  SafeOutput out;
+  if (safe_output_open(&out, path, "wb", err, errlen) != 0) return -1;
+  FILE* f = out.f;
   PngErrorContext ctx = {err, errlen, path};
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &ctx, png_error_to_message, png_warning_ignored);
   png_infop info = png ? png_create_info_struct(png) : NULL;
@@ -61,21 +53,7 @@ int image_write_png(const char* path, const uint8_t* pixels, int width, int heig
     snprintf(err, errlen, "%s: cannot set up libpng", path);
   }
   png_destroy_write_struct(png ? &png : NULL, info ? &info : NULL);
-  if (fflush(f) != 0 || ferror(f)) {
-    if (ok) snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
-    ok = 0;
-  }
-  if (fclose(f) != 0 && ok) {
-    snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
-    ok = 0;
-  }
-  if (ok && rename(tmp, path) != 0) {
-    snprintf(err, errlen, "%s: cannot rename %s into place: %s", path, tmp, strerror(errno));
-    ok = 0;
-  }
-  if (!ok) unlink(tmp);
-  free(tmp);
-  return ok ? 0 : -1;
+  return safe_output_close(&out, ok, err, errlen);
 }
 
 int image_read_png(const char* path, uint8_t** pixels, int* width, int* height, char* err, size_t errlen) {

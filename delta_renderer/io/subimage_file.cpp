@@ -10,21 +10,17 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "output_file.h"
+#include "safe_output.h"
 
 #define SUBIMAGE_PATH_LEN 1024 /* options.h's OPTIONS_PATH_LEN: the longest DIR the options take */
 
 /* DIR/rank-NNN.zc: float32 window depth (1.0 where empty), then RGBA8, both top row first,
  * little-endian; via a temporary renamed into place. */
 int subimage_write(const char* dir, int rank, const ZBuffer* z, char* err, size_t errlen) {
-  char path[SUBIMAGE_PATH_LEN + 32], tmp[SUBIMAGE_PATH_LEN + 48];
+  char path[SUBIMAGE_PATH_LEN + 32];
   snprintf(path, sizeof path, "%s/rank-%03d.zc", dir, rank);
-  snprintf(tmp, sizeof tmp, "%s.tmp%d", path, rank);
-  FILE* f = fopen(tmp, "wb");
-  if (!f) {
-    snprintf(err, errlen, "--dump-subimages: cannot write %s: %s", tmp, strerror(errno));
-    return -1;
-  }
+  SafeOutput out;
+  if (safe_output_open(&out, path, "wb", err, errlen) != 0) return -1;
   const int64_t n = (int64_t)z->width * z->height;
   int ok = 1;
   for (int64_t t = 0; t < n && ok; t++) {
@@ -33,18 +29,18 @@ int subimage_write(const char* dir, int rank, const ZBuffer* z, char* err, size_
     uint32_t bits;
     memcpy(&bits, &d, 4);
     for (int k = 0; k < 4; k++) b[k] = (unsigned char)(bits >> (8 * k));
-    ok = fwrite(b, 1, 4, f) == 4;
+    ok = fwrite(b, 1, 4, out.f) == 4;
   }
   for (int64_t t = 0; t < n && ok; t++) {
     uint32_t c = z->pixels[t] == PIXEL_EMPTY ? 0u : pixel_rgba(z->pixels[t]);
     unsigned char b[4] = {(unsigned char)c, (unsigned char)(c >> 8), (unsigned char)(c >> 16),
                           (unsigned char)(c >> 24)};
-    ok = fwrite(b, 1, 4, f) == 4;
+    ok = fwrite(b, 1, 4, out.f) == 4;
   }
-  if (fclose(f) != 0) ok = 0;
-  if (!ok || rename(tmp, path) != 0) {
-    remove(tmp);
-    snprintf(err, errlen, "--dump-subimages: writing %s failed", path);
+  if (safe_output_close(&out, ok, err, errlen) != 0) {
+    char why[512];
+    snprintf(why, sizeof why, "%s", err);
+    snprintf(err, errlen, "--dump-subimages: %s", why);
     return -1;
   }
   return 0;
@@ -53,24 +49,11 @@ int subimage_write(const char* dir, int rank, const ZBuffer* z, char* err, size_
 int subimage_meta_write(const char* dir, const SubimageMeta* m, char* err, size_t errlen) {
   char path[SUBIMAGE_PATH_LEN + 32];
   snprintf(path, sizeof path, "%s/subimages.txt", dir);
-  char* tmp = NULL;
-  int fd = output_temp_create(path, &tmp, err, errlen);
-  if (fd < 0) return -1;
-  FILE* f = fdopen(fd, "w");
-  int ok = f != NULL;
-  if (ok)
-    ok = fprintf(f, "delta-subimages 1\nwidth %d\nheight %d\nbackground %d %d %d\nranks %d\n", m->width, m->height,
-                 m->background[0], m->background[1], m->background[2], m->ranks) > 0;
-  if (f && fclose(f) != 0) ok = 0;
-  if (!f) close(fd);
-  if (!ok || rename(tmp, path) != 0) {
-    remove(tmp);
-    snprintf(err, errlen, "--dump-subimages: writing %s failed", path);
-    free(tmp);
-    return -1;
-  }
-  free(tmp);
-  return 0;
+  SafeOutput out;
+  if (safe_output_open(&out, path, "w", err, errlen) != 0) return -1;
+  const int ok = fprintf(out.f, "delta-subimages 1\nwidth %d\nheight %d\nbackground %d %d %d\nranks %d\n", m->width,
+                         m->height, m->background[0], m->background[1], m->background[2], m->ranks) > 0;
+  return safe_output_close(&out, ok, err, errlen);
 }
 
 /* Opens path for reading only if it is a regular file: checked on the opened descriptor, and

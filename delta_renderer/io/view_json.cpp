@@ -6,7 +6,8 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "output_file.h"
+#include "json_text.h"
+#include "safe_output.h"
 #include "view_json.h"
 
 static void append(ViewJson* vj, const char* format, ...) __attribute__((format(printf, 2, 3)));
@@ -45,17 +46,8 @@ static void append_floats(ViewJson* vj, const char* name, const float* v, int n,
 }
 
 static void append_string(ViewJson* vj, const char* s) {
-  append(vj, "\"");
-  for (; *s; s++) {
-    unsigned char c = (unsigned char)*s;
-    if (c == '"' || c == '\\')
-      append(vj, "\\%c", c);
-    else if (c < 0x20)
-      append(vj, "\\u%04x", c);
-    else
-      append(vj, "%c", c);
-  }
-  append(vj, "\"");
+  char escaped[4096];
+  append(vj, "\"%s\"", json_escape(s, escaped, sizeof escaped));
 }
 
 void view_json_begin(ViewJson* vj, const Scene* scene, const RenderSettings* settings) {
@@ -104,29 +96,10 @@ int view_json_write(ViewJson* vj, const char* path, char* err, size_t errlen) {
     snprintf(err, errlen, "%s: out of memory building the view JSON", path);
     return -1;
   }
-  char* tmp = NULL;
-  int fd = output_temp_create(path, &tmp, err, errlen);
-  if (fd < 0) return -1;
-  size_t done = 0;
-  while (done < vj->length) {
-    ssize_t w = write(fd, vj->text + done, vj->length - done);
-    if (w <= 0) {
-      snprintf(err, errlen, "%s: write failed: %s", path, strerror(errno));
-      close(fd);
-      unlink(tmp);
-      free(tmp);
-      return -1;
-    }
-    done += (size_t)w;
-  }
-  if (close(fd) != 0 || rename(tmp, path) != 0) {
-    snprintf(err, errlen, "%s: cannot write: %s", path, strerror(errno));
-    unlink(tmp);
-    free(tmp);
-    return -1;
-  }
-  free(tmp);
-  return 0;
+  SafeOutput out;
+  if (safe_output_open(&out, path, "w", err, errlen) != 0) return -1;
+  const int ok = fwrite(vj->text, 1, vj->length, out.f) == vj->length;
+  return safe_output_close(&out, ok, err, errlen);
 }
 
 void view_json_free(ViewJson* vj) {

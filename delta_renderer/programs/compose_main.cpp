@@ -17,7 +17,8 @@
 #include "logical_mesh.h"
 #include "nx.h"
 #include "nx_sim.h"
-#include "output_file.h"
+#include "json_text.h"
+#include "safe_output.h"
 #include "subimage_file.h"
 
 #define PATH_LEN 1024
@@ -202,15 +203,15 @@ static double median(const double* v, int n, double* scratch) {
 
 static int write_report(const char* path, const ComposeRunOptions* o, int ranks, int rows, int cols,
                         const DeltaComposeTimes* t, const double* med, char* err, size_t errlen) {
-  char* tmp = NULL;
-  int fd = output_temp_create(path, &tmp, err, errlen);
-  if (fd < 0) return -1;
-  FILE* f = fdopen(fd, "w");
-  int ok = f != NULL;
-  if (ok) {
-    fprintf(f, "{\n  \"program\": \"delta_compose\", \"input\": \"%s\", \"scheme\": \"%s\", \"ranks\": %d,"
-               " \"mesh\": [%d, %d], \"width\": %d, \"height\": %d, \"repeat\": %d,\n",
-            o->input, o->scheme, ranks, rows, cols, o->width, o->height, o->repeat);
+  SafeOutput out;
+  if (safe_output_open(&out, path, "w", err, errlen) != 0) return -1;
+  FILE* f = out.f;
+  {
+    fprintf(f, "{\n  \"program\": \"delta_compose\", \"input\": ");
+    json_put_string(f, o->input);
+    fprintf(f, ", \"scheme\": \"%s\", \"ranks\": %d, \"mesh\": [%d, %d], \"width\": %d, \"height\": %d,"
+               " \"repeat\": %d,\n",
+            o->scheme, ranks, rows, cols, o->width, o->height, o->repeat);
     fprintf(f, "  \"clock\": \"%s\", \"times_note\": \"seconds, each the maximum over ranks\",\n",
             nx_is_simulated() ? "simulated" : "host");
     fprintf(f, "  \"median\": {\"prepare_s\": %.9f, \"compose_s\": %.9f, \"collect_s\": %.9f, \"total_s\": %.9f},\n",
@@ -220,18 +221,8 @@ static int write_report(const char* path, const ComposeRunOptions* o, int ranks,
       fprintf(f, "    {\"prepare_s\": %.9f, \"compose_s\": %.9f, \"collect_s\": %.9f}%s\n", t[k].prepare_s,
               t[k].compose_s, t[k].collect_s, k + 1 < o->repeat ? "," : "");
     fprintf(f, "  ]\n}\n");
-    ok = ferror(f) == 0;
   }
-  if (f && fclose(f) != 0) ok = 0;
-  if (!f) close(fd);
-  if (!ok || rename(tmp, path) != 0) {
-    remove(tmp);
-    snprintf(err, errlen, "--report: writing %s failed", path);
-    free(tmp);
-    return -1;
-  }
-  free(tmp);
-  return 0;
+  return safe_output_close(&out, 1, err, errlen);
 }
 
 int main(int argc, char** argv) {
@@ -296,11 +287,11 @@ int main(int argc, char** argv) {
   DeltaComposeTimes* times = (DeltaComposeTimes*)calloc((size_t)o.repeat, sizeof *times);
   int failed = !times || (me == 0 && !picture);
   if (failed) fprintf(stderr, "delta_compose: rank %d: out of memory for the picture and the times\n", me);
-  if (!failed && me == 0 && o.png[0] && output_probe(o.png, err, sizeof err) != 0) {
+  if (!failed && me == 0 && o.png[0] && safe_output_probe(o.png, err, sizeof err) != 0) {
     fprintf(stderr, "delta_compose: --png: %s\n", err);
     failed = 2;
   }
-  if (!failed && me == 0 && o.report[0] && output_probe(o.report, err, sizeof err) != 0) {
+  if (!failed && me == 0 && o.report[0] && safe_output_probe(o.report, err, sizeof err) != 0) {
     fprintf(stderr, "delta_compose: --report: %s\n", err);
     failed = 2;
   }

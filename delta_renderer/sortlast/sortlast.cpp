@@ -12,7 +12,7 @@
 #include "distribute.h"
 #include "gather.h"
 #include "sortlast_msg_types.h"
-#include "output_file.h"
+#include "safe_output.h"
 #include "pixel_queue.h"
 #include "image_io.h"
 #include "render.h"
@@ -219,11 +219,11 @@ static int run_allocate(SortlastRun* r) {
     meta.ranks = nodes;
     if (subimage_meta_write(so->dump_dir, &meta, err, errlen) != 0) failed = 1;
   }
-  if (!failed && me == 0 && so->report[0] && output_probe(so->report, err, errlen) != 0) {
+  if (!failed && me == 0 && so->report[0] && safe_output_probe(so->report, err, errlen) != 0) {
     fprintf(stderr, "%s: --report: %s\n", r->program, err);
     failed = 2;
   }
-  if (!failed && me == 0 && ropts->png_pattern[0] && output_probe(r->png_name, err, errlen) != 0) {
+  if (!failed && me == 0 && ropts->png_pattern[0] && safe_output_probe(r->png_name, err, errlen) != 0) {
     fprintf(stderr, "%s: --png: %s\n", r->program, err);
     failed = 2;
   }

@@ -10,7 +10,9 @@
 #include "distribute.h"
 #include "nx.h"
 #include "options.h"
+#include "json_text.h"
 #include "pixel_queue.h"
+#include "safe_output.h"
 #include "sortlast_msg_types.h"
 
 int64_t peak_memory_bytes(void) {
@@ -48,15 +50,13 @@ static void json_render_and_charges(FILE* f, const NodeFrameRecord* r) {
 
 int write_report(const char* path, const RunSummary* s, const double* frame_max,
                  const NodeFrameRecord* records, const long* peak, char* err, size_t errlen) {
-  char tmp[OPTIONS_PATH_LEN + 16];
-  snprintf(tmp, sizeof tmp, "%s.tmp", path);
-  FILE* f = fopen(tmp, "w");
-  if (!f) {
-    snprintf(err, errlen, "--report: cannot write %s: %s", tmp, strerror(errno));
-    return -1;
-  }
-  fprintf(f, "{\n  \"scene\": \"%s\", \"triangles\": %lld, \"nodes\": %d, \"mesh\": [%d, %d],\n", s->scene,
-          (long long)s->triangles, s->nodes, s->rows, s->cols);
+  SafeOutput out;
+  if (safe_output_open(&out, path, "w", err, errlen) != 0) return -1;
+  FILE* f = out.f;
+  fprintf(f, "{\n  \"scene\": ");
+  json_put_string(f, s->scene);
+  fprintf(f, ", \"triangles\": %lld, \"nodes\": %d, \"mesh\": [%d, %d],\n", (long long)s->triangles, s->nodes,
+          s->rows, s->cols);
   fprintf(f, "  \"scheme\": \"%s\", \"distribute\": \"%s\", \"width\": %d, \"height\": %d,"
              " \"buffer_bytes\": %d, \"poll_every\": %d,\n",
           compose_scheme_name(s->scheme), distribute_mode_name(s->distribute), s->width, s->height,
@@ -90,14 +90,7 @@ int write_report(const char* path, const RunSummary* s, const double* frame_max,
   fprintf(f, "  \"peak_memory_bytes\": [");
   for (int n = 0; n < s->nodes; n++) fprintf(f, "%s%ld", n ? ", " : "", peak[n]);
   fprintf(f, "]\n}\n");
-  int ok = ferror(f) == 0;
-  if (fclose(f) != 0) ok = 0;
-  if (!ok || rename(tmp, path) != 0) {
-    remove(tmp);
-    snprintf(err, errlen, "--report: writing %s failed", path);
-    return -1;
-  }
-  return 0;
+  return safe_output_close(&out, 1, err, errlen);
 }
 
 /* Collective, after the last frame: every node's per-frame records to node 0, which holds them

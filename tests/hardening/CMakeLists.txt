@@ -118,10 +118,10 @@ hard_fail(spdgen_sphere_res_negative 2 "spdgen: --sphere-res -1 out of range 1..
           CMD ${GEN} lattice -s 1 --sphere-res -1 -o ${HARD_TMP}/lat_neg.tri)
 hard_fail(spdgen_cone_res_zero 2 "spdgen: --cone-res 0 out of range 1..64" ABSENT ${HARD_TMP}/lat_cone.tri
           CMD ${GEN} lattice -s 1 --cone-res 0 -o ${HARD_TMP}/lat_cone.tri)
-hard_fail(spdgen_nff_no_dir 1 "spdgen: .*/no_dir/t.nff.tmp.[0-9]+: cannot create: No such file or directory"
+hard_fail(spdgen_nff_no_dir 1 "spdgen: .*/no_dir/t.nff: cannot create a temporary file beside it: No such file or directory"
           ABSENT ${HARD_TMP}/no_dir/t.nff CMD ${GEN} tetra -s 2 -f nff -o ${HARD_TMP}/no_dir/t.nff)
 file(MAKE_DIRECTORY ${HARD_TMP}/a_directory)
-hard_fail(spdgen_onto_directory 1 "spdgen: .*/a_directory: cannot rename the temporary into place: Is a directory"
+hard_fail(spdgen_onto_directory 1 "spdgen: .*/a_directory: is a folder, not a file"
           ABSENT ${HARD_TMP}/a_directory/x CMD ${GEN} tetra -s 2 -o ${HARD_TMP}/a_directory)
 
 # spdstat: options
@@ -210,3 +210,12 @@ include(${CMAKE_CURRENT_SOURCE_DIR}/memory_bounds.cmake)
 
 # The message-safety checks (pixel_queue.h) on 2 ranks.
 include(${CMAKE_CURRENT_SOURCE_DIR}/msg_checks.cmake)
+
+# Issue 16, item 7: outputs onto devices and FIFOs (mknod/mkfifo twins in a scratch folder)
+string(REPLACE ";" "|" HARD_MPIFLAGS "${DELTA_MPIRUN_FLAGS}")
+add_test(NAME hardening.special_outputs
+         COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:delta_render> -DSORTLAST=$<TARGET_FILE:delta_sortlast>
+                 -DCOMPOSE=$<TARGET_FILE:delta_compose_program> -DSPDGEN=$<TARGET_FILE:spdgen>
+                 -DMPIEXEC=${DELTA_MPIEXEC} -DMPIFLAGS=${HARD_MPIFLAGS}
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/special_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/special_outputs.cmake)
+set_tests_properties(hardening.special_outputs PROPERTIES TIMEOUT 300 LABELS "hardening;mpi")

@@ -68,7 +68,7 @@ static int temporaries_left(void) {
   int n = 0;
   if (!d) return 0;
   for (struct dirent* e; (e = readdir(d)) != NULL;)
-    if (strstr(e->d_name, ".tmp.")) n++;
+    if (strstr(e->d_name, ".tmp.") || strncmp(e->d_name, ".tmp-", 5) == 0) n++; /* safe_output.h's, and the old */
   closedir(d);
   return n;
 }
