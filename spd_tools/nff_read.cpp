@@ -314,14 +314,9 @@ int nff_read_text(const char* name, const char* data, size_t len, Scene* out,
 }
 
 int nff_read(const char* path, Scene* out, const NffReadOptions* opts, char* err, size_t errlen) {
-  FILE* f = fopen(path, "rb");
-  if (!f) return spd_fail(err, errlen, "%s: cannot open: %s", path, strerror(errno));
-  /* a directory opens and seeks, and its "size" is meaningless */
-  struct stat st;
-  if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
-    fclose(f);
-    return spd_fail(err, errlen, "%s: not a regular file", path);
-  }
+  /* a directory opens and seeks, and its "size" is meaningless; a FIFO would block the open */
+  FILE* f = spd_open_regular(path, err, errlen);
+  if (!f) return -1;
   if (fseek(f, 0, SEEK_END) != 0) {
     fclose(f);
     return spd_fail(err, errlen, "%s: cannot seek (not a regular file?)", path);

@@ -146,17 +146,8 @@ struct TriReader {
 };
 
 TriReader* tri_open(const char* path, Scene* header_out, char* err, size_t errlen) {
-  FILE* f = fopen(path, "rb");
-  if (!f) {
-    spd_fail(err, errlen, "%s: cannot open: %s", path, strerror(errno));
-    return NULL;
-  }
-  struct stat st;
-  if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
-    fclose(f);
-    spd_fail(err, errlen, "%s: not a regular file", path);
-    return NULL;
-  }
+  FILE* f = spd_open_regular(path, err, errlen); /* never blocks on a FIFO */
+  if (!f) return NULL;
   unsigned char b[TRI_HEADER_SIZE];
   long long size = -1;
   if (fseeko(f, 0, SEEK_END) == 0) size = (long long)ftello(f);

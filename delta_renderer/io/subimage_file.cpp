@@ -11,6 +11,7 @@
 #include <unistd.h>
 
 #include "safe_output.h"
+#include "spd_util.h"
 
 #define SUBIMAGE_PATH_LEN 1024 /* options.h's OPTIONS_PATH_LEN: the longest DIR the options take */
 
@@ -56,29 +57,11 @@ int subimage_meta_write(const char* dir, const SubimageMeta* m, char* err, size_
   return safe_output_close(&out, ok, err, errlen);
 }
 
-/* Opens path for reading only if it is a regular file: checked on the opened descriptor, and
- * opened without blocking, so a FIFO in its place cannot hang the reader. */
+/* spd_open_regular (never blocks on a FIFO), and the file's size. */
 static FILE* open_regular(const char* path, int64_t* bytes, char* err, size_t errlen) {
-  int fd = open(path, O_RDONLY | O_NONBLOCK);
-  if (fd < 0) {
-    snprintf(err, errlen, "%s: %s", path, strerror(errno));
-    return NULL;
-  }
+  FILE* f = spd_open_regular(path, err, errlen);
   struct stat st;
-  if (fstat(fd, &st) != 0 || !S_ISREG(st.st_mode)) {
-    snprintf(err, errlen, "%s: not a regular file", path);
-    close(fd);
-    return NULL;
-  }
-  int flags = fcntl(fd, F_GETFL);
-  if (flags >= 0) fcntl(fd, F_SETFL, flags & ~O_NONBLOCK);
-  FILE* f = fdopen(fd, "rb");
-  if (!f) {
-    snprintf(err, errlen, "%s: %s", path, strerror(errno));
-    close(fd);
-    return NULL;
-  }
-  if (bytes) *bytes = (int64_t)st.st_size;
+  if (f && bytes) *bytes = fstat(fileno(f), &st) == 0 ? (int64_t)st.st_size : -1;
   return f;
 }
 

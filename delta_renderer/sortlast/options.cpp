@@ -6,6 +6,7 @@
 
 #include "options.h"
 #include "pixel.h" /* PixelWireLayout */
+#include "spd_generators.h" /* spd_size_factor_range */
 
 void options_usage(FILE* f, const char* program) {
   fprintf(f,
@@ -74,12 +75,12 @@ static int parse_float(const char* option, const char* text, float* out, char* e
   }
   char* end = NULL;
   errno = 0;
-  float v = strtof(text, &end);
-  if (errno || end == text || *end != '\0' || !isfinite(v)) {
+  const double v = strtod(text, &end); /* a double, so a tiny or huge float is told apart from a word */
+  if (end == text || *end != '\0' || !isfinite(v)) {
     snprintf(err, errlen, "%s: '%s' is not a finite number", option, text);
     return -1;
   }
-  *out = v;
+  *out = (float)v; /* beyond a float: 0 or infinite, which every caller's range check refuses by value */
   return 0;
 }
 
@@ -286,6 +287,13 @@ static int parse_trade_option(const char* o, const char* v, RenderOptions* opts,
 static int check_options(const RenderOptions* opts, char* err, size_t errlen) {
   if (!opts->scene[0]) {
     snprintf(err, errlen, "no scene: --scene FILE|NAME is required (see --help)");
+    return -1;
+  }
+  int min_sf, max_sf; /* a generated scene's size factor is part of the command line */
+  if (opts->size_factor && spd_size_factor_range(opts->scene, &min_sf, &max_sf) == 0 &&
+      (opts->size_factor < min_sf || opts->size_factor > max_sf)) {
+    snprintf(err, errlen, "--size-factor %d: scene %s takes %d to %d", opts->size_factor, opts->scene, min_sf,
+             max_sf);
     return -1;
   }
   if (opts->frame_only > opts->frames) {

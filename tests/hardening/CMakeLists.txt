@@ -219,3 +219,14 @@ add_test(NAME hardening.special_outputs
                  -DMPIEXEC=${DELTA_MPIEXEC} -DMPIFLAGS=${HARD_MPIFLAGS}
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/special_outputs -P ${CMAKE_CURRENT_SOURCE_DIR}/special_outputs.cmake)
 set_tests_properties(hardening.special_outputs PROPERTIES TIMEOUT 300 LABELS "hardening;mpi")
+
+# Issue 16, item 8: a FIFO as the scene is refused at once (.tri, .nff; spdstat, 1 node, 3 nodes, SMPI)
+set(FIFO_SMPI "")
+if(DELTA_HAVE_SMPI)
+  set(FIFO_SMPI -DSMPIRUN=${DELTA_SMPIRUN_DELTA} -DRENDER_SMPI=${DELTA_SMPI_BIN_DIR}/delta_renderer/delta_render_smpi)
+endif()
+add_test(NAME hardening.fifo_scene
+         COMMAND ${CMAKE_COMMAND} -DRENDER=$<TARGET_FILE:delta_render> -DSPDSTAT=$<TARGET_FILE:spdstat>
+                 -DMPIEXEC=${DELTA_MPIEXEC} -DMPIFLAGS=${HARD_MPIFLAGS} ${FIFO_SMPI}
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fifo_scene -P ${CMAKE_CURRENT_SOURCE_DIR}/fifo_scene.cmake)
+set_tests_properties(hardening.fifo_scene PROPERTIES TIMEOUT 400 LABELS "hardening;mpi")

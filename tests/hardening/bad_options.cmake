@@ -45,8 +45,18 @@ hard_fail(opt_lights_word 2 "^delta_render: --lights: 'some' is not an integer" 
 hard_fail(opt_zoom_range 2 "^delta_render: --zoom-start: 65 out of range \\(1/64 to 64\\)"
           CMD ${DR} --scene teapot --zoom-start 65)
 hard_fail(opt_zoom_nan 2 "^delta_render: --zoom-end: 'nan' is not a finite number" CMD ${DR} --scene teapot --zoom-end nan)
-hard_fail(opt_zoom_inf 2 "^delta_render: --zoom-start: '1e99' is not a finite number"
+hard_fail(opt_zoom_inf 2 "^delta_render: --zoom-start: '1e999' is not a finite number"
+          CMD ${DR} --scene teapot --zoom-start 1e999)
+# issue 16, item 11: a finite number beyond a float's range is out of the option's range, not "not
+# finite" (1e99 and 1e-310 were both called "not a finite number")
+hard_fail(opt_zoom_huge 2 "^delta_render: --zoom-start: 1e99 out of range \\(1/64 to 64\\)"
           CMD ${DR} --scene teapot --zoom-start 1e99)
+hard_fail(opt_zoom_tiny 2 "^delta_render: --zoom-start: 1e-310 out of range \\(1/64 to 64\\)"
+          CMD ${DR} --scene teapot --zoom-start 1e-310)
+# issue 16, item 11: a generated scene's size factor is a command-line value: status 2 (was 1,
+# after the scene's generator refused it)
+hard_fail(opt_size_factor_scene 2 "^delta_render: --size-factor 1000: scene teapot takes 2 to 400"
+          CMD ${DR} --scene teapot --size-factor 1000)
 # the sort-last options (sortlast_option_hook), through both programs
 hard_fail(opt_scheme 2 "^delta_render: --scheme: 'bsw' is not one of bs, pp, ppb, dpf, dpfl, dpfs, dpfsl"
           CMD ${DR} --scene teapot --scheme bsw)
