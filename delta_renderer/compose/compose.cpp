@@ -1,6 +1,7 @@
 /* compose.cpp: the composition contract of §4 -- scheme names, set-up of the regions and the
  * bounded buffers every scheme uses, the per-frame entry point and the serial reference. */
 #include "compose.h"
+#include "span_image.h"
 #include "sparse_buffer.h"
 #include "nx.h"
 
@@ -8,11 +9,14 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char* const scheme_names[SCHEME_COUNT] = {"bs", "pp", "ppb", "dpf", "dpfl", "dpfs", "dpfsl"};
+static const char* const scheme_names[SCHEME_COUNT] = {"bs", "pp", "ppb", "dpf", "dpfl", "dpfs", "dpfsl", "direct"};
 
 const char* compose_scheme_name(int scheme) {
   return scheme >= 0 && scheme < SCHEME_COUNT ? scheme_names[scheme] : "?";
 }
+
+/* the names above as one line (compose_units checks that the two agree) */
+const char* compose_scheme_list(void) { return "bs, pp, ppb, dpf, dpfl, dpfs, dpfsl, direct"; }
 
 int compose_scheme_parse(const char* name) {
   for (int s = 0; s < SCHEME_COUNT; s++)
@@ -23,6 +27,7 @@ int compose_scheme_parse(const char* name) {
 int compose_scheme_layout(int scheme) {
   if (scheme == SCHEME_BS) return REGION_HALVING;
   if (scheme == SCHEME_DPFL || scheme == SCHEME_DPFSL) return REGION_INTERLEAVED;
+  if (scheme == SCHEME_DIRECT) return REGION_DISPLAY;
   return REGION_COHERENT;
 }
 
@@ -165,6 +170,22 @@ static int init_dpf_queues(ComposeContext* ctx) {
   return 0;
 }
 
+/* direct: the compressed sub-image to send, or node 0's two incoming ones, in sparse buffers
+ * (pages only where a frame writes). 0, or -1 out of memory. */
+static int init_spans(ComposeContext* ctx) {
+  ctx->span_capacity = span_message_capacity(ctx->screen_pixels);
+  if (ctx->num_nodes == 1) return 0;
+  if (ctx->my_node != 0) {
+    ctx->span_send = (unsigned char*)sparse_buffer_alloc((size_t)ctx->span_capacity);
+    return ctx->span_send ? 0 : -1;
+  }
+  for (int k = 0; k < 2; k++) {
+    ctx->span_recv[k] = (unsigned char*)sparse_buffer_alloc((size_t)ctx->span_capacity);
+    if (!ctx->span_recv[k]) return -1;
+  }
+  return 0;
+}
+
 /* DPFS and DPFSL: the remote mask, the A- and B-type buffer rings and every node's route. 0, or
  * -1 out of memory. */
 static int init_dpfs_buffers(ComposeContext* ctx) {
@@ -232,6 +253,7 @@ int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, 
   int failed = init_portions(ctx) != 0;
   if (!failed && (s == SCHEME_DPF || s == SCHEME_DPFL)) failed = init_dpf_queues(ctx) != 0;
   if (!failed && (s == SCHEME_DPFS || s == SCHEME_DPFSL)) failed = init_dpfs_buffers(ctx) != 0;
+  if (!failed && s == SCHEME_DIRECT) failed = init_spans(ctx) != 0;
   if (!failed && opt->audit) {
     ctx->audit_stamp = (uint32_t*)calloc((size_t)ctx->screen_pixels, sizeof(uint32_t));
     failed = !ctx->audit_stamp;
@@ -249,6 +271,8 @@ void compose_free(ComposeContext* ctx) {
   free(ctx->send_pixels);
   free(ctx->part_boxes);
   free(ctx->ring_nodes);
+  sparse_buffer_free(ctx->span_send, (size_t)ctx->span_capacity);
+  for (int k = 0; k < 2; k++) sparse_buffer_free(ctx->span_recv[k], (size_t)ctx->span_capacity);
   free(ctx->ring_boxes);
   for (int k = 0; k < 2; k++) pmb_free(&ctx->msg_recv[k]);
   sparse_buffer_free(ctx->queue_store, (size_t)ctx->queue_store_bytes);
@@ -312,6 +336,7 @@ void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at
     case SCHEME_PPB: compose_ppb(ctx, zbuf); break;
     case SCHEME_DPF:
     case SCHEME_DPFL: compose_dpf(ctx, zbuf); break;
+    case SCHEME_DIRECT: compose_direct(ctx, zbuf); break;
     default: {
       /* the fragments come from the image itself; its local pixels stay where they are */
       WholeImageSource src = {ctx, zbuf};
@@ -327,14 +352,20 @@ void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels
 }
 
 int64_t compose_keys_from_depth_rgba(const float* depth, const uint8_t* rgba, int64_t pixels, pixel_t* out) {
+  /* one branch-free pass (it vectorises); a bad depth is found afterwards, if any was seen */
+  uint32_t bad = 0;
   for (int64_t t = 0; t < pixels; t++) {
-    float z = depth[t];
-    if (!(z >= 0.0f && z <= 1.0f)) return t; /* NaN too */
-    z += 0.0f;                               /* -0 to +0: the key orders by the bits */
-    uint32_t c;
+    const float z = depth[t] + 0.0f; /* -0 to +0: the key orders by the bits */
+    bad |= (uint32_t)!(z >= 0.0f && z <= 1.0f); /* NaN too */
+    uint32_t zbits, c;
+    memcpy(&zbits, &z, 4);
     memcpy(&c, rgba + 4 * t, 4);
-    out[t] = z == 1.0f ? PIXEL_EMPTY : pixel_make(z, c);
+    const pixel_t key = ((pixel_t)zbits << 32) | c;
+    out[t] = z == 1.0f ? PIXEL_EMPTY : key;
   }
+  if (!bad) return -1;
+  for (int64_t t = 0; t < pixels; t++)
+    if (!(depth[t] >= 0.0f && depth[t] <= 1.0f)) return t;
   return -1;
 }
 

@@ -37,10 +37,13 @@ enum ComposeScheme {
   SCHEME_DPFL,   /* §4.6 DPF, scanlines interleaved in phase 1 */
   SCHEME_DPFS,   /* §4.7 DPF overlapped with rendering */
   SCHEME_DPFSL,  /* §4.7 DPFS, scanlines interleaved in phase 1 */
+  /* beside the paper's: */
+  SCHEME_DIRECT, /* direct send of compressed sub-images to node 0 (IceT's DIRECT) */
   SCHEME_COUNT
 };
 
 const char* compose_scheme_name(int scheme);      /* "bs", "pp", ... */
+const char* compose_scheme_list(void);            /* "bs, pp, ..., direct": every name, for messages */
 int compose_scheme_parse(const char* name);       /* SCHEME_*, or -1 */
 int compose_scheme_layout(int scheme);            /* REGION_* of its final regions */
 int compose_scheme_overlaps_rendering(int scheme); /* 1 for DPFS and DPFSL */
@@ -137,6 +140,9 @@ struct ComposeContext {
   int64_t portion_capacity;     /* pixels in each of those */
   BBox* part_boxes;             /* PPB: bounding box per final part (num_nodes) */
   long* ring_nodes;             /* PP/PPB: the nodes of the pipeline running (max(rows, cols)) */
+  unsigned char* span_send;     /* direct: this node's compressed sub-image (span_image.h) */
+  unsigned char* span_recv[2];  /* direct, node 0: two incoming ones */
+  int64_t span_capacity;        /* bytes of each of those */
   BBox* ring_boxes;             /* PPB: the current box of each portion of that pipeline */
   unsigned char* queue_store;   /* DPF: room for every active-pixel queue, sized once */
   int64_t queue_store_bytes;    /* its size (a sparse_buffer) */
@@ -179,6 +185,8 @@ void compose_ppb(ComposeContext* ctx, pixel_t* zbuf);
  * (the "pre-processing for composition" §5 counts in Rend), compose_dpf sends them. */
 void compose_dpf_prepare(ComposeContext* ctx, const pixel_t* zbuf);
 void compose_dpf(ComposeContext* ctx, pixel_t* zbuf);
+/* The modern schemes (one file each, each naming its source). */
+void compose_direct(ComposeContext* ctx, pixel_t* zbuf);
 
 /* DPFS/DPFSL (§4.7) overlapped with rendering. The caller's render_chunk renders items
  * [first, first + count) into zbuf, handing every fragment at a remote_mask pixel to

@@ -15,5 +15,7 @@
 #define MSG_DPFS_B (MSG_COMPOSE_BASE + 6 * 10000L)         /* B-type: phase 2, along x */
 #define MSG_GATHER_X (MSG_COMPOSE_BASE + 7 * 10000L)       /* + sender's column */
 #define MSG_GATHER_Y (MSG_COMPOSE_BASE + 8 * 10000L)       /* + sender's row */
+/* blocks 9 and 10 are the frame driver's; the modern schemes from 11 */
+#define MSG_DIRECT (MSG_COMPOSE_BASE + 11 * 10000L)        /* a compressed sub-image to node 0 */
 
 #endif

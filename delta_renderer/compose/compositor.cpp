@@ -28,8 +28,7 @@ DeltaCompositor* delta_compositor_create(int width, int height, const char* sche
   compose_options_default(&opt);
   opt.scheme = scheme ? compose_scheme_parse(scheme) : -1;
   if (opt.scheme < 0) {
-    snprintf(err, errlen, "compose: scheme '%s' is not one of bs, pp, ppb, dpf, dpfl, dpfs, dpfsl",
-             scheme ? scheme : "(null)");
+    snprintf(err, errlen, "compose: scheme '%s' is not one of %s", scheme ? scheme : "(null)", compose_scheme_list());
     return NULL;
   }
   if (rows == 0 && cols == 0) {

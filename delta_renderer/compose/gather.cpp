@@ -76,6 +76,12 @@ const uint8_t* gather_to_node0(GatherContext* g, const RegionMap* map, int my_no
   g->bytes_sent = 0;
   g->messages_sent = 0;
   const RunSet* own = &map->node_sets[my_node];
+  if (map->layout == REGION_DISPLAY) { /* node 0 holds the picture already: nothing travels */
+    if (my_node != 0) return NULL;
+    for (int64_t t = 0; t < (int64_t)map->width * map->height; t++)
+      pixel_to_rgb8(zbuf[t], background, g->image + RGB_BYTES * t);
+    return g->image;
+  }
   if (j != 0) {
     int64_t n = pack_colours(zbuf, region_node_runs(map, my_node), own->count, background, g->scratch);
     send_packed(g, MSG_GATHER_X + j, n, (long)i * c);

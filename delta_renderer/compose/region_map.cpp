@@ -134,7 +134,8 @@ int region_map_build(RegionMap* map, int layout, int width, int height, int rows
   }
   if (layout == REGION_COHERENT) fill_coherent(map->owner, z, rows, cols);
   else if (layout == REGION_INTERLEAVED) fill_interleaved(map->owner, width, height, rows, cols);
-  else fill_halving(map->owner, z, nodes);
+  else if (layout == REGION_HALVING) fill_halving(map->owner, z, nodes);
+  else memset(map->owner, 0, (size_t)z * sizeof(int32_t)); /* REGION_DISPLAY: all node 0's */
   if (build_runs(map->owner, z, nodes, 1, &map->node_runs, &map->node_sets) != 0 ||
       build_runs(map->owner, z, rows, cols, &map->row_runs, &map->row_sets) != 0) {
     region_map_free(map);

@@ -9,6 +9,7 @@
  *    interleaved: the paper found two-phase interleaving no better).
  *  - REGION_HALVING (BS; §4.1): stage s halves the current range, the node whose bit s is 0
  *    keeping the lower half, so node n ends with 1/N of the screen.
+ *  - REGION_DISPLAY (direct send, compose_direct.cpp): node 0 owns the whole screen.
  * Uneven splits use floor(k * P / parts) as the start of part k.
  *
  * Besides the owner of each pixel, the map lists runs [begin, end) of consecutive pixel indices
@@ -24,7 +25,7 @@
 
 #include "pixel.h"
 
-enum RegionLayout { REGION_COHERENT = 0, REGION_INTERLEAVED = 1, REGION_HALVING = 2 };
+enum RegionLayout { REGION_COHERENT = 0, REGION_INTERLEAVED = 1, REGION_HALVING = 2, REGION_DISPLAY = 3 };
 
 struct PixelRun {
   int32_t begin, end; /* pixel indices, end exclusive */

@@ -42,7 +42,7 @@ static void usage(FILE* f) {
           "Composes the N sub-images DIR/rank-000.zc ... (float32 depth, then RGBA8, top row first;\n"
           "depth 1.0 where nothing was drawn), one per rank, and brings the picture to rank 0.\n"
           "  --input DIR          the rank files (delta_render --dump-subimages DIR writes them)\n"
-          "  --scheme S           bs, pp, ppb, dpf, dpfl, dpfs, dpfsl (default dpfl)\n"
+          "  --scheme S           bs, pp, ppb, dpf, dpfl, dpfs, dpfsl, direct (default dpfl)\n"
           "  --mesh RxC           logical mesh, R * C = N (default: the most square)\n"
           "  --png FILE           rank 0 writes the composed picture\n"
           "  --repeat K           compose K times, report the median (default 1)\n"

@@ -20,7 +20,8 @@ void sortlast_options_default(SortlastOptions* so) {
 void sortlast_usage(FILE* f) {
   fprintf(f,
           "on N nodes (mpirun -np N), the sort-last options (sections 3.1, 4, 5):\n"
-          "  --scheme bs|pp|ppb|dpf|dpfl|dpfs|dpfsl  image composition scheme (default dpfsl)\n"
+          "  --scheme bs|pp|ppb|dpf|dpfl|dpfs|dpfsl|direct  image composition scheme (default dpfsl;\n"
+          "                        direct: not the paper's, IceT's direct send, for comparison)\n"
           "  --mesh RxC            logical mesh, R * C = N (default: the most square, 16x32 for 512)\n"
           "  --distribute interleave|group|group-interleave  (default group-interleave)\n"
           "  --buffer-bytes N      DPFS/DPFSL A- and B-type buffer size (default %d)\n"
@@ -79,7 +80,7 @@ int sortlast_option_hook(const char* o, const char* v, void* user, char* err, si
     }
     so->scheme = compose_scheme_parse(v);
     if (so->scheme < 0) {
-      snprintf(err, errlen, "--scheme: '%s' is not one of bs, pp, ppb, dpf, dpfl, dpfs, dpfsl", v);
+      snprintf(err, errlen, "--scheme: '%s' is not one of %s", v, compose_scheme_list());
       return -1;
     }
     used = 2;

@@ -203,6 +203,15 @@ static void test_schemes(void) {
   for (int s = 0; s < SCHEME_COUNT; s++)
     CHECK(compose_scheme_parse(compose_scheme_name(s)) == s, "scheme %d round trip", s);
   CHECK(compose_scheme_parse("dpfx") == -1, "unknown scheme parsed");
+  {
+    char list[256] = "";
+    for (int s = 0; s < SCHEME_COUNT; s++) {
+      strcat(list, compose_scheme_name(s));
+      if (s + 1 < SCHEME_COUNT) strcat(list, ", ");
+    }
+    CHECK(strcmp(list, compose_scheme_list()) == 0, "compose_scheme_list '%s' lists the table '%s'", compose_scheme_list(), list);
+  }
+  CHECK(compose_scheme_layout(SCHEME_DIRECT) == REGION_DISPLAY, "direct composes at node 0");
   CHECK(compose_scheme_layout(SCHEME_DPFL) == REGION_INTERLEAVED && compose_scheme_layout(SCHEME_DPFSL) == REGION_INTERLEAVED,
         "the L schemes interleave");
   CHECK(compose_scheme_layout(SCHEME_BS) == REGION_HALVING, "BS halves");
