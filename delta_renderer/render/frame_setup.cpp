@@ -92,9 +92,10 @@ static void store(const glm::dmat4& m, float out[16]) {
     for (int r = 0; r < 4; r++) out[c * 4 + r] = (float)m[c][r];
 }
 
-int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSettings* settings,
-                FrameSetup* setup, char* err, size_t errlen) {
-  memset(setup, 0, sizeof *setup);
+/* The request and SPD's view values, before anything is computed from them. 0, or -1 with a
+ * message. */
+static int check_request(const Scene* scene, int frame, int num_frames, const RenderSettings* settings,
+                         char* err, size_t errlen) {
   const SceneView* view = &scene->view;
   if (num_frames < 1 || frame < 1 || frame > num_frames) {
     snprintf(err, errlen, "frame %d of %d: frames are numbered 1 to the number of frames", frame, num_frames);
@@ -119,38 +120,62 @@ int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSetti
     snprintf(err, errlen, "scene '%s': view hither %g is negative", scene->name, view->hither);
     return -1;
   }
-  float zoom_start, zoom_end;
-  zoom_defaults(scene->name, &zoom_start, &zoom_end);
-  if (settings->zoom_start != 0.0f) zoom_start = settings->zoom_start;
-  if (settings->zoom_end != 0.0f) zoom_end = settings->zoom_end;
-  if (!(zoom_start >= 1.0f / 64.0f && zoom_start <= 64.0f) || !(zoom_end >= 1.0f / 64.0f && zoom_end <= 64.0f)) {
-    snprintf(err, errlen, "zoom start %g or end %g is not in [1/64, 64]", zoom_start, zoom_end);
+  return 0;
+}
+
+/* s_start and s_end: the scene's own unless the settings give them. 0, or -1 with a message. */
+static int zoom_range(const Scene* scene, const RenderSettings* settings, float* zoom_start, float* zoom_end,
+                      char* err, size_t errlen) {
+  zoom_defaults(scene->name, zoom_start, zoom_end);
+  if (settings->zoom_start != 0.0f) *zoom_start = settings->zoom_start;
+  if (settings->zoom_end != 0.0f) *zoom_end = settings->zoom_end;
+  if (!(*zoom_start >= 1.0f / 64.0f && *zoom_start <= 64.0f) || !(*zoom_end >= 1.0f / 64.0f && *zoom_end <= 64.0f)) {
+    snprintf(err, errlen, "zoom start %g or end %g is not in [1/64, 64]", *zoom_start, *zoom_end);
     return -1;
   }
+  return 0;
+}
+
+/* SPD's line of sight, in double. */
+struct Sight {
+  glm::dvec3 sight, up; /* from - at; up */
+  double distance;      /* |from - at| */
+};
+
+/* The line of sight, which must have a length and not be parallel to up. 0, or -1 with a message. */
+static int line_of_sight(const Scene* scene, Sight* g, char* err, size_t errlen) {
+  const SceneView* view = &scene->view;
   const glm::dvec3 from(view->from[0], view->from[1], view->from[2]);
   const glm::dvec3 at(view->at[0], view->at[1], view->at[2]);
-  const glm::dvec3 up(view->up[0], view->up[1], view->up[2]);
-  const glm::dvec3 sight = from - at;
-  const double distance = glm::length(sight);
-  if (!(distance > 0.0) || !isfinite(distance)) {
+  g->up = glm::dvec3(view->up[0], view->up[1], view->up[2]);
+  g->sight = from - at;
+  g->distance = glm::length(g->sight);
+  if (!(g->distance > 0.0) || !isfinite(g->distance)) {
     snprintf(err, errlen, "scene '%s': view 'from' and 'at' are the same point", scene->name);
     return -1;
   }
-  const glm::dvec3 side = glm::cross(sight, up);
-  if (!(glm::length(side) > 1e-6 * distance * glm::length(up))) { /* float precision */
+  const glm::dvec3 side = glm::cross(g->sight, g->up);
+  if (!(glm::length(side) > 1e-6 * g->distance * glm::length(g->up))) { /* float precision */
     snprintf(err, errlen, "scene '%s': view 'up' is zero or parallel to the line of sight", scene->name);
     return -1;
   }
-  int num_lights = settings->lights == RENDER_LIGHTS_ALL ? scene->num_lights : settings->lights;
+  return 0;
+}
+
+/* How many of the scene's lights are used; they and the background must be finite. 0, or -1 with
+ * a message. */
+static int choose_lights(const Scene* scene, const RenderSettings* settings, int* num_lights, char* err,
+                         size_t errlen) {
+  *num_lights = settings->lights == RENDER_LIGHTS_ALL ? scene->num_lights : settings->lights;
   if (scene->num_lights < 1) {
     snprintf(err, errlen, "scene '%s' has no light", scene->name);
     return -1;
   }
-  if (num_lights < 1 || num_lights > scene->num_lights || num_lights > RENDER_MAX_LIGHTS) {
-    snprintf(err, errlen, "scene '%s' has %d light(s); %d asked for", scene->name, scene->num_lights, num_lights);
+  if (*num_lights < 1 || *num_lights > scene->num_lights || *num_lights > RENDER_MAX_LIGHTS) {
+    snprintf(err, errlen, "scene '%s' has %d light(s); %d asked for", scene->name, scene->num_lights, *num_lights);
     return -1;
   }
-  for (int l = 0; l < num_lights; l++)
+  for (int l = 0; l < *num_lights; l++)
     if (!finite3(scene->lights[l].pos) || !finite3(scene->lights[l].rgb)) {
       snprintf(err, errlen, "scene '%s': light %d has a NaN or infinite value", scene->name, l + 1);
       return -1;
@@ -159,10 +184,16 @@ int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSetti
     snprintf(err, errlen, "scene '%s': the background colour has a NaN or infinite value", scene->name);
     return -1;
   }
-  float lo[3], hi[3];
+  return 0;
+}
+
+/* The bounding box the view is fitted to: the settings' (on N nodes, the whole scene's) or the
+ * scene's own. 0, or -1 with a message. */
+static int frame_bounds(const Scene* scene, const RenderSettings* settings, float lo[3], float hi[3], char* err,
+                        size_t errlen) {
   if (settings->have_bounds) {
-    memcpy(lo, settings->bounds_lo, sizeof lo);
-    memcpy(hi, settings->bounds_hi, sizeof hi);
+    memcpy(lo, settings->bounds_lo, 3 * sizeof lo[0]);
+    memcpy(hi, settings->bounds_hi, 3 * sizeof hi[0]);
   } else {
     scene_bounds(scene->tris, (long)scene->num_triangles, lo, hi);
   }
@@ -170,56 +201,80 @@ int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSetti
     snprintf(err, errlen, "scene '%s': no triangles, or a bounding box that is not finite", scene->name);
     return -1;
   }
+  return 0;
+}
 
-  /* the zoom-in */
-  const glm::dvec3 centre(0.5 * ((double)lo[0] + hi[0]), 0.5 * ((double)lo[1] + hi[1]), 0.5 * ((double)lo[2] + hi[2]));
+/* The camera of one frame, in double. */
+struct FrameView {
+  glm::dvec3 eye, centre;
+  glm::dmat4 modelview, projection;
+  double near_z, far_z;
+};
+
+/* The zoom-in (the formula at the top): the eye of frame k of K and the modelview. Returns
+ * s_k * D, the eye's distance from the centre. */
+static double zoom_in(const SceneView* view, const Sight* g, const float lo[3], const float hi[3], int frame,
+                      int num_frames, float zoom_start, float zoom_end, FrameView* fv) {
+  fv->centre = glm::dvec3(0.5 * ((double)lo[0] + hi[0]), 0.5 * ((double)lo[1] + hi[1]), 0.5 * ((double)lo[2] + hi[2]));
   const glm::dvec3 half(0.5 * ((double)hi[0] - lo[0]), 0.5 * ((double)hi[1] - lo[1]), 0.5 * ((double)hi[2] - lo[2]));
   double radius = glm::length(half);
-  if (!(radius > 0.0)) radius = 1e-30 + 1e-6 * glm::length(centre);
+  if (!(radius > 0.0)) radius = 1e-30 + 1e-6 * glm::length(fv->centre);
   const double fill_distance = radius / sin(glm::radians(0.5 * (double)view->angle_deg));
   const double t = num_frames > 1 ? (double)(frame - 1) / (double)(num_frames - 1) : 1.0;
   const double s = (double)zoom_start * pow((double)zoom_end / (double)zoom_start, t);
-  const glm::dvec3 eye = centre + (s * fill_distance / distance) * sight;
-  const glm::dmat4 modelview = glm::lookAtRH(eye, centre, up);
+  fv->eye = fv->centre + (s * fill_distance / g->distance) * g->sight;
+  fv->modelview = glm::lookAtRH(fv->eye, fv->centre, g->up);
+  return s * fill_distance;
+}
 
-  /* near and far from the bounding box */
+/* Near and far from the bounding box's corners (the rule at the top), then the projection.
+ * eye_distance is the far plane when the whole box is behind the eye (any range will do). */
+static void fit_near_far(const SceneView* view, const RenderSettings* settings, const float lo[3], const float hi[3],
+                         double eye_distance, FrameView* fv) {
   double d_min = INFINITY, d_max = -INFINITY;
   for (int c = 0; c < 8; c++) {
     glm::dvec4 corner(c & 1 ? hi[0] : lo[0], c & 2 ? hi[1] : lo[1], c & 4 ? hi[2] : lo[2], 1.0);
-    double d = -(modelview * corner).z;
+    double d = -(fv->modelview * corner).z;
     d_min = d < d_min ? d : d_min;
     d_max = d > d_max ? d : d_max;
   }
-  double far_z = d_max > 0.0 ? 1.01 * d_max : s * fill_distance; /* all behind the eye: any range */
+  double far_z = d_max > 0.0 ? 1.01 * d_max : eye_distance;
   double near_z = 0.99 * d_min;
   if (near_z < far_z / 4096.0) near_z = far_z / 4096.0;
   const double aspect = (double)settings->width / (double)settings->height;
-  const glm::dmat4 projection =
-      glm::perspectiveRH_NO(glm::radians((double)view->angle_deg), aspect, near_z, far_z);
+  fv->projection = glm::perspectiveRH_NO(glm::radians((double)view->angle_deg), aspect, near_z, far_z);
+  fv->near_z = near_z;
+  fv->far_z = far_z;
+}
 
+/* Everything the renderer reads of the frame: the matrices in float (and in double for the
+ * accurate renderer), the viewport, the camera, the lights in world and eye space, the settings. */
+static void fill_setup(const Scene* scene, int frame, int num_frames, const RenderSettings* settings,
+                       int num_lights, const FrameView* fv, FrameSetup* setup) {
+  const SceneView* view = &scene->view;
   setup->width = settings->width;
   setup->height = settings->height;
   setup->frame = frame;
   setup->num_frames = num_frames;
-  store(modelview, setup->modelview);
-  store(projection, setup->projection);
-  store(projection * modelview, setup->mvp);
+  store(fv->modelview, setup->modelview);
+  store(fv->projection, setup->projection);
+  store(fv->projection * fv->modelview, setup->mvp);
   setup->viewport[0] = 0.0f;
   setup->viewport[1] = 0.0f;
   setup->viewport[2] = (float)settings->width;
   setup->viewport[3] = (float)settings->height;
   for (int c = 0; c < 3; c++) {
-    setup->eye_world[c] = (float)eye[c];
-    setup->at_world[c] = (float)centre[c];
+    setup->eye_world[c] = (float)fv->eye[c];
+    setup->at_world[c] = (float)fv->centre[c];
     setup->up_world[c] = view->up[c];
   }
   setup->fov_deg = view->angle_deg;
-  setup->near_z = (float)near_z;
-  setup->far_z = (float)far_z;
+  setup->near_z = (float)fv->near_z;
+  setup->far_z = (float)fv->far_z;
   setup->num_lights = num_lights;
   for (int l = 0; l < num_lights; l++) {
     glm::dvec4 p(scene->lights[l].pos[0], scene->lights[l].pos[1], scene->lights[l].pos[2], 1.0);
-    glm::dvec4 pe = modelview * p;
+    glm::dvec4 pe = fv->modelview * p;
     for (int c = 0; c < 3; c++) {
       setup->light_world[l][c] = scene->lights[l].pos[c];
       setup->light_eye[l][c] = (float)pe[c];
@@ -234,14 +289,32 @@ int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSetti
   setup->accurate = settings->accurate;
   setup->trades = settings->trades;
   setup->render_fn = settings->render_fn;
-  const glm::dmat4 mvp_double = projection * modelview;
+  const glm::dmat4 mvp_double = fv->projection * fv->modelview;
   for (int c = 0; c < 4; c++)
     for (int r = 0; r < 4; r++) setup->mvp_double[c * 4 + r] = mvp_double[c][r];
   for (int c = 0; c < 3; c++) {
-    setup->eye_double[c] = eye[c];
-    setup->centre_double[c] = centre[c];
+    setup->eye_double[c] = fv->eye[c];
+    setup->centre_double[c] = fv->centre[c];
   }
-  setup->near_double = near_z;
-  setup->far_double = far_z;
+  setup->near_double = fv->near_z;
+  setup->far_double = fv->far_z;
+}
+
+int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSettings* settings,
+                FrameSetup* setup, char* err, size_t errlen) {
+  memset(setup, 0, sizeof *setup);
+  /* every check before any output, in the order their messages take precedence */
+  float zoom_start, zoom_end, lo[3], hi[3];
+  Sight g;
+  int num_lights;
+  if (check_request(scene, frame, num_frames, settings, err, errlen) != 0 ||
+      zoom_range(scene, settings, &zoom_start, &zoom_end, err, errlen) != 0 ||
+      line_of_sight(scene, &g, err, errlen) != 0 || choose_lights(scene, settings, &num_lights, err, errlen) != 0 ||
+      frame_bounds(scene, settings, lo, hi, err, errlen) != 0)
+    return -1;
+  FrameView fv;
+  const double eye_distance = zoom_in(&scene->view, &g, lo, hi, frame, num_frames, zoom_start, zoom_end, &fv);
+  fit_near_far(&scene->view, settings, lo, hi, eye_distance, &fv);
+  fill_setup(scene, frame, num_frames, settings, num_lights, &fv, setup);
   return 0;
 }
