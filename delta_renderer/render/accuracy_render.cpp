@@ -289,14 +289,11 @@ static int clip_plane(const AccVertex* in, int n, int far_plane, int reversed, d
   return m;
 }
 
-static void render_one(AccContext* ctx, const Triangle* tri, int64_t id) {
+/* Face normal and culling, in double in world space. The unit normal into unit; 0 when the
+ * triangle stops here (back-facing, or no normal: counted). */
+static int facing_normal(AccContext* ctx, const double p[3][3], double unit[3]) {
   const FrameSetup* setup = ctx->setup;
-  const AccuracyConfig* cf = ctx->config;
   RenderStats* st = ctx->stats;
-  st->triangles_in++;
-  double p[3][3];
-  for (int k = 0; k < 3; k++)
-    for (int c = 0; c < 3; c++) p[k][c] = tri->v[k][c];
   double u[3], v[3], n[3];
   for (int c = 0; c < 3; c++) {
     u[c] = p[1][c] - p[0][c];
@@ -309,16 +306,23 @@ static void render_one(AccContext* ctx, const Triangle* tri, int64_t id) {
                         n[2] * (setup->eye_double[2] - p[0][2]);
   if (setup->cull_backfaces && !(facing > 0.0)) {
     st->culled++;
-    return;
+    return 0;
   }
   const double len = sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
   if (!(len > 0.0) || !isfinite(len)) {
     st->no_pixel++;
-    return;
+    return 0;
   }
-  const double unit[3] = {n[0] / len, n[1] / len, n[2] / len};
+  for (int c = 0; c < 3; c++) unit[c] = n[c] / len;
+  return 1;
+}
 
-  AccVertex poly[8], tmp[8];
+/* The three vertices to clip space (float as the fast path, or double) and, per vertex lighting,
+ * their lit colours. */
+static void transform_and_light(const AccContext* ctx, const Triangle* tri, const double p[3][3],
+                                const double unit[3], AccVertex poly[3]) {
+  const FrameSetup* setup = ctx->setup;
+  const AccuracyConfig* cf = ctx->config;
   for (int k = 0; k < 3; k++) {
     AccVertex* vx = &poly[k];
     memcpy(vx->world, p[k], sizeof vx->world);
@@ -344,14 +348,20 @@ static void render_one(AccContext* ctx, const Triangle* tri, int64_t id) {
     }
     if (!cf->per_pixel_lighting) light_point(setup, unit, p[k], tri->rgb, vx->rgb);
   }
-  st->lit += !cf->per_pixel_lighting; /* per pixel: counted below, when a fragment is lit */
+}
+
+/* Classification against the view volume, then clipping against near and far when needed (poly
+ * in and out, tmp between the two planes). The vertex count, or 0 when rejected (counted). */
+static int reject_or_clip(AccContext* ctx, AccVertex poly[8], AccVertex tmp[8]) {
+  const AccuracyConfig* cf = ctx->config;
+  RenderStats* st = ctx->stats;
   /* wholly outside one plane of the view volume: rejected */
   unsigned out_all = 63u, out_any = 0u;
   for (int k = 0; k < 3; k++) {
     const double* c = poly[k].clip;
     if (!(isfinite(c[0]) && isfinite(c[1]) && isfinite(c[2]) && isfinite(c[3]))) {
       st->rejected++;
-      return;
+      return 0;
     }
     const int rev = cf->depth_reversed;
     unsigned o = (c[0] < -c[3]) | (c[0] > c[3]) << 1 | (c[1] < -c[3]) << 2 | (c[1] > c[3]) << 3 |
@@ -362,7 +372,7 @@ static void render_one(AccContext* ctx, const Triangle* tri, int64_t id) {
   }
   if (out_all) {
     st->rejected++;
-    return;
+    return 0;
   }
   int count = 3;
   if (out_any & 48u) {
@@ -371,19 +381,29 @@ static void render_one(AccContext* ctx, const Triangle* tri, int64_t id) {
     count = clip_plane(tmp, count, 1, cf->depth_reversed, ctx->near_z, ctx->far_z, poly);
     if (count < 3) {
       st->rejected++;
-      return;
+      return 0;
     }
   } else {
     st->trivially_accepted++;
   }
-  /* divide, viewport, snap */
+  return count;
+}
+
+/* The polygon's vertices in window space. */
+struct AccScreen {
+  double x[8], y[8], depth[8], inv_w[8];
+};
+
+/* Divide, viewport, snap. 0 when a vertex is not in front of the eye (rejected: counted). */
+static int snap_polygon(AccContext* ctx, const AccVertex* poly, int count, AccScreen* sc) {
+  const FrameSetup* setup = ctx->setup;
+  const AccuracyConfig* cf = ctx->config;
   const double scale = cf->subpixel_bits > 0 ? ldexp(1.0, cf->subpixel_bits) : 0.0;
-  double sx[8], sy[8], sdepth[8], sinv_w[8];
   for (int k = 0; k < count; k++) {
     const double* c = poly[k].clip;
     if (!(c[3] > 0.0)) {
-      st->rejected++;
-      return;
+      ctx->stats->rejected++;
+      return 0;
     }
     double wx, wy, wz, inv_w;
     if (cf->float_transform) {
@@ -403,22 +423,29 @@ static void render_one(AccContext* ctx, const Triangle* tri, int64_t id) {
       wx = nearbyint(wx * scale) / scale;
       wy = nearbyint(wy * scale) / scale;
     }
-    sx[k] = wx;
-    sy[k] = wy;
-    sdepth[k] = wz;
-    sinv_w[k] = inv_w;
+    sc->x[k] = wx;
+    sc->y[k] = wy;
+    sc->depth[k] = wz;
+    sc->inv_w[k] = inv_w;
   }
-  AccTri pieces[6];
+  return 1;
+}
+
+/* The polygon as a fan from vertex 0, each piece counter-clockwise (clockwise ones flipped when
+ * culling is off, dropped when on) and of positive area. The number of pieces; their summed area2
+ * into total_area2. */
+static int fan_pieces(const FrameSetup* setup, const AccVertex* poly, int count, const AccScreen* sc,
+                      AccTri pieces[6], double* total_area2) {
   int num_pieces = 0;
-  double total_area2 = 0.0;
+  *total_area2 = 0.0;
   for (int k = 1; k + 1 < count; k++) {
     int idx[3] = {0, k, k + 1};
     AccTri* t = &pieces[num_pieces];
     for (int q = 0; q < 3; q++) {
-      t->x[q] = sx[idx[q]];
-      t->y[q] = sy[idx[q]];
-      t->depth[q] = sdepth[idx[q]];
-      t->inv_w[q] = sinv_w[idx[q]];
+      t->x[q] = sc->x[idx[q]];
+      t->y[q] = sc->y[idx[q]];
+      t->depth[q] = sc->depth[idx[q]];
+      t->inv_w[q] = sc->inv_w[idx[q]];
       memcpy(t->world[q], poly[idx[q]].world, sizeof t->world[q]);
       memcpy(t->rgb[q], poly[idx[q]].rgb, sizeof t->rgb[q]);
     }
@@ -436,13 +463,36 @@ static void render_one(AccContext* ctx, const Triangle* tri, int64_t id) {
       t->area2 = -s.area2;
     }
     if (!(t->area2 > 0.0)) continue;
-    total_area2 += t->area2;
+    *total_area2 += t->area2;
     num_pieces++;
   }
+  return num_pieces;
+}
+
+static void render_one(AccContext* ctx, const Triangle* tri, int64_t id) {
+  const AccuracyConfig* cf = ctx->config;
+  RenderStats* st = ctx->stats;
+  st->triangles_in++;
+  double p[3][3];
+  for (int k = 0; k < 3; k++)
+    for (int c = 0; c < 3; c++) p[k][c] = tri->v[k][c];
+  double unit[3];
+  if (!facing_normal(ctx, p, unit)) return;
+  AccVertex poly[8], tmp[8];
+  transform_and_light(ctx, tri, p, unit, poly);
+  st->lit += !cf->per_pixel_lighting; /* per pixel: counted below, when a fragment is lit */
+  const int count = reject_or_clip(ctx, poly, tmp);
+  if (count == 0) return;
+  AccScreen sc;
+  if (!snap_polygon(ctx, poly, count, &sc)) return;
+  AccTri pieces[6];
+  double total_area2;
+  const int num_pieces = fan_pieces(ctx->setup, poly, count, &sc, pieces, &total_area2);
   if (num_pieces == 0) {
     st->no_pixel++;
     return;
   }
+  /* the subpixel rule, then scan conversion */
   st->area_sum += 0.5 * total_area2;
   st->area_count++;
   if (total_area2 < 2.0) {
