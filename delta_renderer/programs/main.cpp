@@ -143,6 +143,160 @@ static void print_frame(const FrameSetup* setup, const RenderStats* s, double re
          render_stats_avg_triangle_size(s));
 }
 
+/* The one-node run's scene, read and with its bounding box in the settings (every frame is
+ * fitted to it). 0, or 1 with the message printed. */
+static int load_scene(RenderOptions* opts, Scene* scene) {
+  char err[1024];
+  scene_init(scene);
+  if (scene_load(opts->scene, opts->size_factor, scene, err, sizeof err) != 0) {
+    fprintf(stderr, "delta_render: %s\n", err);
+    scene_free(scene);
+    return 1;
+  }
+  RenderSettings* settings = &opts->settings;
+  scene_bounds(scene->tris, (long)scene->num_triangles, settings->bounds_lo, settings->bounds_hi);
+  settings->have_bounds = 1;
+  return 0;
+}
+
+/* Before any frame is drawn: the PNG name has a frame number when there are several frames,
+ * the output directories are writable, every frame's view is valid. 0, or the exit status
+ * with the message printed (the scene is then freed). */
+static int check_input(const RenderOptions* opts, Scene* scene, int first, int last) {
+  char err[1024];
+  int png_numbered = 0;
+  char png_name[OPTIONS_PATH_LEN]; /* the first frame's */
+  if (opts->png_pattern[0]) {
+    options_png_name(opts->png_pattern, first, png_name, sizeof png_name, &png_numbered, err, sizeof err);
+    if (!png_numbered && last > first) {
+      fprintf(stderr, "delta_render: --png '%s' has no frame number (%%d) but %d frames are rendered\n",
+              opts->png_pattern, last - first + 1);
+      scene_free(scene);
+      return 2;
+    }
+  }
+  if ((opts->png_pattern[0] && check_output_dir("--png", png_name, err, sizeof err) != 0) ||
+      (opts->view_json[0] && check_output_dir("--view-json", opts->view_json, err, sizeof err) != 0)) {
+    fprintf(stderr, "delta_render: %s\n", err);
+    scene_free(scene);
+    return 1;
+  }
+  /* check every frame's view before drawing anything */
+  FrameSetup setup;
+  for (int f = first; f <= last; f++)
+    if (frame_setup(scene, f, opts->frames, &opts->settings, &setup, err, sizeof err) != 0) {
+      fprintf(stderr, "delta_render: %s\n", err);
+      scene_free(scene);
+      return 1;
+    }
+  return 0;
+}
+
+static void print_header(const RenderOptions* opts, const Scene* scene, int first, int last) {
+  const RenderSettings* settings = &opts->settings;
+  printf("scene %s: %lld triangles, %d x %d, frames %d..%d of %d, subpixel %s, culling %s\n", scene->name,
+         (long long)scene->num_triangles, settings->width, settings->height, first, last, opts->frames,
+         settings->subpixel_mode == SUBPIXEL_DISCARD ? "discard" : "keep",
+         settings->cull_backfaces ? "on" : "off");
+  if (settings->render_fn) {
+    char trades[256];
+    options_describe_trades(settings, trades, sizeof trades);
+    printf("renderer: %s (%s)\n", settings->accurate ? "the accurate reference" : "configurable", trades);
+  }
+}
+
+/* What the summary line reports over the frames. */
+struct RunTotals {
+  double render_total; /* seconds in render_triangles */
+  double size_min, size_max, dc_min, dc_max;
+};
+
+/* The frames first..last: set up, clear, render (timed), print, write the PNG when asked. 0, or 1
+ * after a PNG could not be written (the message printed; no frame after it). */
+static int render_frames(const RenderOptions* opts, const Scene* scene, int first, int last, ZBuffer* zbuf,
+                         uint8_t* picture, ViewJson* view_json, RunTotals* tot) {
+  char err[1024];
+  char png_name[OPTIONS_PATH_LEN];
+  int png_numbered = 0;
+  const RenderSettings* settings = &opts->settings;
+  tot->render_total = 0.0;
+  tot->size_min = 1e300;
+  tot->size_max = 0.0;
+  tot->dc_min = 1e300;
+  tot->dc_max = 0.0;
+  int status = 0;
+  for (int f = first; f <= last && status == 0; f++) {
+    FrameSetup setup;
+    frame_setup(scene, f, opts->frames, settings, &setup, err, sizeof err);
+    view_json_add_frame(view_json, &setup);
+    zbuf_clear(zbuf);
+    RenderStats stats;
+    render_stats_clear(&stats);
+    double t0 = dclock();
+    render_triangles(&setup, scene->tris, (long)scene->num_triangles, zbuf, NULL, &stats);
+    double t1 = dclock();
+    tot->render_total += t1 - t0;
+    double size = render_stats_avg_triangle_pixels(&stats);
+    double dc = render_stats_depth_complexity(&stats, setup.width, setup.height);
+    tot->size_min = size < tot->size_min ? size : tot->size_min;
+    tot->size_max = size > tot->size_max ? size : tot->size_max;
+    tot->dc_min = dc < tot->dc_min ? dc : tot->dc_min;
+    tot->dc_max = dc > tot->dc_max ? dc : tot->dc_max;
+    if (!opts->quiet) print_frame(&setup, &stats, t1 - t0);
+    if (picture) {
+      options_png_name(opts->png_pattern, f, png_name, sizeof png_name, &png_numbered, err, sizeof err);
+      image_resolve(zbuf, scene->background, opts->png_channels, picture);
+      if (image_write_png(png_name, picture, setup.width, setup.height, opts->png_channels, err, sizeof err) != 0) {
+        fprintf(stderr, "delta_render: %s\n", err);
+        status = 1;
+      }
+    }
+  }
+  return status;
+}
+
+/* The one-node run after the checks: the frames, the views (--view-json), the summary. The exit
+ * status; the scene is freed. */
+static int run_one_node(const RenderOptions* opts, Scene* scene, int first, int last) {
+  char err[1024];
+  const RenderSettings* settings = &opts->settings;
+  ZBuffer zbuf;
+  if (zbuf_alloc(&zbuf, settings->width, settings->height, err, sizeof err) != 0) {
+    fprintf(stderr, "delta_render: %s\n", err);
+    scene_free(scene);
+    return 1;
+  }
+  uint8_t* picture = opts->png_pattern[0]
+                         ? (uint8_t*)malloc((size_t)settings->width * settings->height * opts->png_channels)
+                         : NULL;
+  if (opts->png_pattern[0] && !picture) {
+    fprintf(stderr, "delta_render: out of memory for the picture\n");
+    return 1;
+  }
+  ViewJson view_json;
+  view_json_begin(&view_json, scene, settings);
+  print_header(opts, scene, first, last);
+  RunTotals tot;
+  int status = render_frames(opts, scene, first, last, &zbuf, picture, &view_json, &tot);
+  if (status == 0 && opts->view_json[0] && view_json_write(&view_json, opts->view_json, err, sizeof err) != 0) {
+    fprintf(stderr, "delta_render: %s\n", err);
+    status = 1;
+  }
+  if (status == 0) {
+    int frames = last - first + 1;
+    printf("summary: %d frames, render %.3f s, %.2f M triangles/s; avg triangle size %.3f to %.3f pixels;"
+           " depth complexity %.3f to %.3f\n",
+           frames, tot.render_total,
+           tot.render_total > 0 ? (double)scene->num_triangles * frames / tot.render_total / 1e6 : 0.0,
+           tot.size_min, tot.size_max, tot.dc_min, tot.dc_max);
+  }
+  view_json_free(&view_json);
+  free(picture);
+  zbuf_free(&zbuf);
+  scene_free(scene);
+  return status;
+}
+
 int main(int argc, char** argv) {
   char err[1024];
   RenderOptions opts;
@@ -158,44 +312,11 @@ int main(int argc, char** argv) {
    * §3-§5 (sortlast.h), in which node 0 alone reads the scene */
   if (so.any_given || launched_on_many_nodes()) return run_sortlast(&opts, &so);
   Scene scene;
-  scene_init(&scene);
-  if (scene_load(opts.scene, opts.size_factor, &scene, err, sizeof err) != 0) {
-    fprintf(stderr, "delta_render: %s\n", err);
-    scene_free(&scene);
-    return 1;
-  }
-  RenderSettings* settings = &opts.settings;
-  scene_bounds(scene.tris, (long)scene.num_triangles, settings->bounds_lo, settings->bounds_hi);
-  settings->have_bounds = 1;
-
+  if (load_scene(&opts, &scene) != 0) return 1;
   int first = opts.frame_only ? opts.frame_only : 1;
   int last = opts.frame_only ? opts.frame_only : opts.frames;
-  int png_numbered = 0;
-  char png_name[OPTIONS_PATH_LEN];
-  if (opts.png_pattern[0]) {
-    options_png_name(opts.png_pattern, first, png_name, sizeof png_name, &png_numbered, err, sizeof err);
-    if (!png_numbered && last > first) {
-      fprintf(stderr, "delta_render: --png '%s' has no frame number (%%d) but %d frames are rendered\n",
-              opts.png_pattern, last - first + 1);
-      scene_free(&scene);
-      return 2;
-    }
-  }
-  if ((opts.png_pattern[0] && check_output_dir("--png", png_name, err, sizeof err) != 0) ||
-      (opts.view_json[0] && check_output_dir("--view-json", opts.view_json, err, sizeof err) != 0)) {
-    fprintf(stderr, "delta_render: %s\n", err);
-    scene_free(&scene);
-    return 1;
-  }
-  /* check every frame's view before drawing anything */
-  FrameSetup setup;
-  for (int f = first; f <= last; f++)
-    if (frame_setup(&scene, f, opts.frames, settings, &setup, err, sizeof err) != 0) {
-      fprintf(stderr, "delta_render: %s\n", err);
-      scene_free(&scene);
-      return 1;
-    }
-
+  int status = check_input(&opts, &scene, first, last);
+  if (status != 0) return status;
   /* NX (and so MPI) starts only now, once the input has been checked: bad input is reported
    * without an MPI job around it */
   if (numnodes() > 1) {
@@ -204,74 +325,5 @@ int main(int argc, char** argv) {
     scene_free(&scene);
     return run_sortlast(&opts, &so);
   }
-  ZBuffer zbuf;
-  if (zbuf_alloc(&zbuf, settings->width, settings->height, err, sizeof err) != 0) {
-    fprintf(stderr, "delta_render: %s\n", err);
-    scene_free(&scene);
-    return 1;
-  }
-  uint8_t* picture = opts.png_pattern[0]
-                         ? (uint8_t*)malloc((size_t)settings->width * settings->height * opts.png_channels)
-                         : NULL;
-  if (opts.png_pattern[0] && !picture) {
-    fprintf(stderr, "delta_render: out of memory for the picture\n");
-    return 1;
-  }
-  ViewJson view_json;
-  view_json_begin(&view_json, &scene, settings);
-
-  printf("scene %s: %lld triangles, %d x %d, frames %d..%d of %d, subpixel %s, culling %s\n", scene.name,
-         (long long)scene.num_triangles, settings->width, settings->height, first, last, opts.frames,
-         settings->subpixel_mode == SUBPIXEL_DISCARD ? "discard" : "keep",
-         settings->cull_backfaces ? "on" : "off");
-  if (settings->render_fn) {
-    char trades[256];
-    options_describe_trades(settings, trades, sizeof trades);
-    printf("renderer: %s (%s)\n", settings->accurate ? "the accurate reference" : "configurable", trades);
-  }
-  double render_total = 0.0;
-  double size_min = 1e300, size_max = 0.0, dc_min = 1e300, dc_max = 0.0;
-  int status = 0;
-  for (int f = first; f <= last && status == 0; f++) {
-    frame_setup(&scene, f, opts.frames, settings, &setup, err, sizeof err);
-    view_json_add_frame(&view_json, &setup);
-    zbuf_clear(&zbuf);
-    RenderStats stats;
-    render_stats_clear(&stats);
-    double t0 = dclock();
-    render_triangles(&setup, scene.tris, (long)scene.num_triangles, &zbuf, NULL, &stats);
-    double t1 = dclock();
-    render_total += t1 - t0;
-    double size = render_stats_avg_triangle_pixels(&stats);
-    double dc = render_stats_depth_complexity(&stats, setup.width, setup.height);
-    size_min = size < size_min ? size : size_min;
-    size_max = size > size_max ? size : size_max;
-    dc_min = dc < dc_min ? dc : dc_min;
-    dc_max = dc > dc_max ? dc : dc_max;
-    if (!opts.quiet) print_frame(&setup, &stats, t1 - t0);
-    if (picture) {
-      options_png_name(opts.png_pattern, f, png_name, sizeof png_name, &png_numbered, err, sizeof err);
-      image_resolve(&zbuf, scene.background, opts.png_channels, picture);
-      if (image_write_png(png_name, picture, setup.width, setup.height, opts.png_channels, err, sizeof err) != 0) {
-        fprintf(stderr, "delta_render: %s\n", err);
-        status = 1;
-      }
-    }
-  }
-  if (status == 0 && opts.view_json[0] && view_json_write(&view_json, opts.view_json, err, sizeof err) != 0) {
-    fprintf(stderr, "delta_render: %s\n", err);
-    status = 1;
-  }
-  if (status == 0) {
-    int frames = last - first + 1;
-    printf("summary: %d frames, render %.3f s, %.2f M triangles/s; avg triangle size %.3f to %.3f pixels;"
-           " depth complexity %.3f to %.3f\n",
-           frames, render_total, render_total > 0 ? (double)scene.num_triangles * frames / render_total / 1e6 : 0.0,
-           size_min, size_max, dc_min, dc_max);
-  }
-  view_json_free(&view_json);
-  free(picture);
-  zbuf_free(&zbuf);
-  scene_free(&scene);
-  return status;
+  return run_one_node(&opts, &scene, first, last);
 }
