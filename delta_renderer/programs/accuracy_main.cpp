@@ -166,141 +166,188 @@ static int tessellations(const char* name, Tessellation* out) {
   return n;
 }
 
-static int run_scene(Run* run, const char* name, const int* frames, int num_frames) {
-  char err[256];
+/* One scene's inputs and buffers: the scene at its default tessellation, its other
+ * tessellation levels, the settings every frame is set up with, and the pictures compared. */
+struct SceneRun {
+  const char* name;
   Scene scene;
-  scene_init(&scene);
-  if (spd_generate(name, 0, NULL, &scene, err, sizeof err)) {
+  Tessellation tess[4];
+  Scene tess_scene[4];
+  int num_tess;
+  RenderSettings settings;
+  int pixels;
+  ZBuffer zbuf;
+  AccBuffer buf;
+  uint8_t* ref;      /* the accurate reference */
+  uint8_t* img;      /* the row's picture */
+  uint8_t* tess_ref; /* the finest tessellation, or all lights */
+};
+
+/* Generate the scene and its tessellations, allocate the buffers. 0, or -1 with the message
+ * printed (what was made is left to the exit). */
+static int scene_run_open(const Run* run, const char* name, SceneRun* sr) {
+  char err[256];
+  sr->name = name;
+  scene_init(&sr->scene);
+  if (spd_generate(name, 0, NULL, &sr->scene, err, sizeof err)) {
     fprintf(stderr, "delta_accuracy: %s\n", err);
     return -1;
   }
-  Tessellation tess[4];
-  const int num_tess = tessellations(name, tess);
-  Scene tess_scene[4];
-  for (int i = 0; i < num_tess; i++) {
-    scene_init(&tess_scene[i]);
-    if (spd_generate(name, tess[i].size_factor, &tess[i].opts, &tess_scene[i], err, sizeof err)) {
+  sr->num_tess = tessellations(name, sr->tess);
+  for (int i = 0; i < sr->num_tess; i++) {
+    scene_init(&sr->tess_scene[i]);
+    if (spd_generate(name, sr->tess[i].size_factor, &sr->tess[i].opts, &sr->tess_scene[i], err, sizeof err)) {
       fprintf(stderr, "delta_accuracy: %s\n", err);
       return -1;
     }
   }
-  RenderSettings settings;
-  render_settings_default(&settings);
-  settings.width = settings.height = run->res;
+  render_settings_default(&sr->settings);
+  sr->settings.width = sr->settings.height = run->res;
   /* every tessellation seen from the same view: the bounds of the default scene */
-  settings.have_bounds = 1;
-  scene_bounds(scene.tris, (long)scene.num_triangles, settings.bounds_lo, settings.bounds_hi);
-  const int pixels = run->res * run->res;
-  ZBuffer zbuf;
-  AccBuffer buf;
-  if (zbuf_alloc(&zbuf, run->res, run->res, err, sizeof err) || acc_buffer_alloc(&buf, run->res, run->res, err, sizeof err)) {
+  sr->settings.have_bounds = 1;
+  scene_bounds(sr->scene.tris, (long)sr->scene.num_triangles, sr->settings.bounds_lo, sr->settings.bounds_hi);
+  sr->pixels = run->res * run->res;
+  if (zbuf_alloc(&sr->zbuf, run->res, run->res, err, sizeof err) ||
+      acc_buffer_alloc(&sr->buf, run->res, run->res, err, sizeof err)) {
     fprintf(stderr, "delta_accuracy: %s\n", err);
     return -1;
   }
-  uint8_t* ref = (uint8_t*)malloc(3 * (size_t)pixels);
-  uint8_t* img = (uint8_t*)malloc(3 * (size_t)pixels);
-  uint8_t* tess_ref = (uint8_t*)malloc(3 * (size_t)pixels);
-  if (!ref || !img || !tess_ref) {
+  sr->ref = (uint8_t*)malloc(3 * (size_t)sr->pixels);
+  sr->img = (uint8_t*)malloc(3 * (size_t)sr->pixels);
+  sr->tess_ref = (uint8_t*)malloc(3 * (size_t)sr->pixels);
+  if (!sr->ref || !sr->img || !sr->tess_ref) {
     fprintf(stderr, "delta_accuracy: out of memory\n");
     return -1;
   }
-  for (int f = 0; f < num_frames; f++) {
-    FrameSetup setup;
-    if (frame_setup(&scene, frames[f], NUM_FRAMES, &settings, &setup, err, sizeof err)) {
-      fprintf(stderr, "delta_accuracy: %s\n", err);
-      return -1;
-    }
-    AccuracyConfig reference, cf;
-    accuracy_config_reference(&reference);
-    const double ref_ms = time_accuracy(run, &setup, &reference, &scene, &buf, ref);
-    ImageError none = compare_rgb(ref, ref, pixels);
-    record(run, name, frames[f], "reference", "accurate", ref_ms, ref_ms, &none);
+  return 0;
+}
 
-    double ms = time_fast(run, &setup, &scene, &zbuf, img);
-    ImageError e = compare_rgb(ref, img, pixels);
-    record(run, name, frames[f], "fast", "defaults", ms, ref_ms, &e);
-    FrameSetup discard_setup = setup;
-    discard_setup.subpixel_mode = SUBPIXEL_DISCARD;
-    ms = time_fast(run, &discard_setup, &scene, &zbuf, img);
-    e = compare_rgb(ref, img, pixels);
-    record(run, name, frames[f], "fast", "subpixel discard", ms, ref_ms, &e);
+static void scene_run_close(SceneRun* sr) {
+  free(sr->ref);
+  free(sr->img);
+  free(sr->tess_ref);
+  zbuf_free(&sr->zbuf);
+  acc_buffer_free(&sr->buf);
+  for (int i = 0; i < sr->num_tess; i++) scene_free(&sr->tess_scene[i]);
+  scene_free(&sr->scene);
+}
 
-    accuracy_config_fast(&cf);
-    ms = time_accuracy(run, &setup, &cf, &scene, &buf, img);
-    e = compare_rgb(ref, img, pixels);
-    record(run, name, frames[f], "all trades", "fast's (this renderer)", ms, ref_ms, &e);
+/* One row: the configurable pipeline with cf, against the reference picture. */
+static void trade_row(Run* run, SceneRun* sr, const FrameSetup* setup, int frame, const AccuracyConfig* cf,
+                      const char* trade, const char* setting, double ref_ms) {
+  const double ms = time_accuracy(run, setup, cf, &sr->scene, &sr->buf, sr->img);
+  const ImageError e = compare_rgb(sr->ref, sr->img, sr->pixels);
+  record(run, sr->name, frame, trade, setting, ms, ref_ms, &e);
+}
 
-    cf = reference;
-    cf.subpixel_discard = 1;
-    ms = time_accuracy(run, &setup, &cf, &scene, &buf, img);
-    e = compare_rgb(ref, img, pixels);
-    record(run, name, frames[f], "subpixel", "discard", ms, ref_ms, &e);
+/* The fast pipeline as it is and with subpixel triangles discarded, against the reference. */
+static void fast_rows(Run* run, SceneRun* sr, const FrameSetup* setup, int frame, double ref_ms) {
+  double ms = time_fast(run, setup, &sr->scene, &sr->zbuf, sr->img);
+  ImageError e = compare_rgb(sr->ref, sr->img, sr->pixels);
+  record(run, sr->name, frame, "fast", "defaults", ms, ref_ms, &e);
+  FrameSetup discard_setup = *setup;
+  discard_setup.subpixel_mode = SUBPIXEL_DISCARD;
+  ms = time_fast(run, &discard_setup, &sr->scene, &sr->zbuf, sr->img);
+  e = compare_rgb(sr->ref, sr->img, sr->pixels);
+  record(run, sr->name, frame, "fast", "subpixel discard", ms, ref_ms, &e);
+}
 
-    const int bits[] = {2, 4, 6, 8, 12};
-    for (int b = 0; b < 5; b++) {
-      cf = reference;
-      cf.subpixel_bits = bits[b];
-      char setting[32];
-      snprintf(setting, sizeof setting, "%d bits%s", bits[b], bits[b] == 8 ? " (def)" : "");
-      ms = time_accuracy(run, &setup, &cf, &scene, &buf, img);
-      e = compare_rgb(ref, img, pixels);
-      record(run, name, frames[f], "snap", setting, ms, ref_ms, &e);
-    }
-    const int formats[] = {ACC_DEPTH_FLOAT32, ACC_DEPTH_Q24, ACC_DEPTH_Q16};
-    const char* format_names[] = {"float32 (def)", "24-bit", "16-bit"};
-    for (int d = 0; d < 3; d++) {
-      cf = reference;
-      cf.depth_format = formats[d];
-      ms = time_accuracy(run, &setup, &cf, &scene, &buf, img);
-      e = compare_rgb(ref, img, pixels);
-      record(run, name, frames[f], "depth", format_names[d], ms, ref_ms, &e);
-    }
-    cf = reference;
-    cf.float_transform = 1;
-    ms = time_accuracy(run, &setup, &cf, &scene, &buf, img);
-    e = compare_rgb(ref, img, pixels);
-    record(run, name, frames[f], "transform", "float (def)", ms, ref_ms, &e);
+/* All the fast pipeline's trades in the configurable renderer, then each trade alone: the
+ * reference with one knob at its cheaper value. */
+static void trade_rows(Run* run, SceneRun* sr, const FrameSetup* setup, int frame, const AccuracyConfig* reference,
+                       double ref_ms) {
+  AccuracyConfig cf;
+  accuracy_config_fast(&cf);
+  trade_row(run, sr, setup, frame, &cf, "all trades", "fast's (this renderer)", ref_ms);
 
-    cf = reference;
-    cf.per_pixel_lighting = 0;
-    ms = time_accuracy(run, &setup, &cf, &scene, &buf, img);
-    e = compare_rgb(ref, img, pixels);
-    record(run, name, frames[f], "lighting", "Gouraud (def)", ms, ref_ms, &e);
+  cf = *reference;
+  cf.subpixel_discard = 1;
+  trade_row(run, sr, setup, frame, &cf, "subpixel", "discard", ref_ms);
 
-    /* --lights: the paper's one light against all of the scene's, in the fast pipeline */
-    if (scene.num_lights > 1) {
-      RenderSettings all_lights = settings;
-      all_lights.lights = RENDER_LIGHTS_ALL;
-      FrameSetup all_setup;
-      if (frame_setup(&scene, frames[f], NUM_FRAMES, &all_lights, &all_setup, err, sizeof err)) {
-        fprintf(stderr, "delta_accuracy: %s\n", err);
-        return -1;
-      }
-      const double all_ms = time_fast(run, &all_setup, &scene, &zbuf, tess_ref);
-      ms = time_fast(run, &setup, &scene, &zbuf, img);
-      e = compare_rgb(tess_ref, img, pixels);
-      record(run, name, frames[f], "lights", "first (def) vs all", ms, all_ms, &e);
-    }
-
-    if (num_tess > 0) {
-      const Scene* finest = &tess_scene[num_tess - 1];
-      const double tess_ref_ms = time_accuracy(run, &setup, &reference, finest, &buf, tess_ref);
-      for (int t = 0; t < num_tess - 1; t++) {
-        ms = time_accuracy(run, &setup, &reference, &tess_scene[t], &buf, img);
-        e = compare_rgb(tess_ref, img, pixels);
-        record(run, name, frames[f], strcmp(name, "teapot") ? "tess spheres" : "tess patches", tess[t].setting, ms,
-               tess_ref_ms, &e);
-      }
-    }
-    fflush(stdout);
+  const int bits[] = {2, 4, 6, 8, 12};
+  for (int b = 0; b < 5; b++) {
+    cf = *reference;
+    cf.subpixel_bits = bits[b];
+    char setting[32];
+    snprintf(setting, sizeof setting, "%d bits%s", bits[b], bits[b] == 8 ? " (def)" : "");
+    trade_row(run, sr, setup, frame, &cf, "snap", setting, ref_ms);
   }
-  free(ref);
-  free(img);
-  free(tess_ref);
-  zbuf_free(&zbuf);
-  acc_buffer_free(&buf);
-  for (int i = 0; i < num_tess; i++) scene_free(&tess_scene[i]);
-  scene_free(&scene);
+  const int formats[] = {ACC_DEPTH_FLOAT32, ACC_DEPTH_Q24, ACC_DEPTH_Q16};
+  const char* format_names[] = {"float32 (def)", "24-bit", "16-bit"};
+  for (int d = 0; d < 3; d++) {
+    cf = *reference;
+    cf.depth_format = formats[d];
+    trade_row(run, sr, setup, frame, &cf, "depth", format_names[d], ref_ms);
+  }
+  cf = *reference;
+  cf.float_transform = 1;
+  trade_row(run, sr, setup, frame, &cf, "transform", "float (def)", ref_ms);
+
+  cf = *reference;
+  cf.per_pixel_lighting = 0;
+  trade_row(run, sr, setup, frame, &cf, "lighting", "Gouraud (def)", ref_ms);
+}
+
+/* --lights: the paper's one light against all of the scene's, in the fast pipeline (when the
+ * scene has more than one). 0, or -1 with the message printed. */
+static int lights_row(Run* run, SceneRun* sr, const FrameSetup* setup, int frame) {
+  if (sr->scene.num_lights <= 1) return 0;
+  char err[256];
+  RenderSettings all_lights = sr->settings;
+  all_lights.lights = RENDER_LIGHTS_ALL;
+  FrameSetup all_setup;
+  if (frame_setup(&sr->scene, frame, NUM_FRAMES, &all_lights, &all_setup, err, sizeof err)) {
+    fprintf(stderr, "delta_accuracy: %s\n", err);
+    return -1;
+  }
+  const double all_ms = time_fast(run, &all_setup, &sr->scene, &sr->zbuf, sr->tess_ref);
+  const double ms = time_fast(run, setup, &sr->scene, &sr->zbuf, sr->img);
+  const ImageError e = compare_rgb(sr->tess_ref, sr->img, sr->pixels);
+  record(run, sr->name, frame, "lights", "first (def) vs all", ms, all_ms, &e);
+  return 0;
+}
+
+/* The coarser tessellation levels against the finest, all in the reference renderer. */
+static void tessellation_rows(Run* run, SceneRun* sr, const FrameSetup* setup, int frame,
+                              const AccuracyConfig* reference) {
+  if (sr->num_tess == 0) return;
+  const Scene* finest = &sr->tess_scene[sr->num_tess - 1];
+  const double tess_ref_ms = time_accuracy(run, setup, reference, finest, &sr->buf, sr->tess_ref);
+  for (int t = 0; t < sr->num_tess - 1; t++) {
+    const double ms = time_accuracy(run, setup, reference, &sr->tess_scene[t], &sr->buf, sr->img);
+    const ImageError e = compare_rgb(sr->tess_ref, sr->img, sr->pixels);
+    record(run, sr->name, frame, strcmp(sr->name, "teapot") ? "tess spheres" : "tess patches",
+           sr->tess[t].setting, ms, tess_ref_ms, &e);
+  }
+}
+
+/* Every row of one frame. 0, or -1 with the message printed. */
+static int run_frame(Run* run, SceneRun* sr, int frame) {
+  char err[256];
+  FrameSetup setup;
+  if (frame_setup(&sr->scene, frame, NUM_FRAMES, &sr->settings, &setup, err, sizeof err)) {
+    fprintf(stderr, "delta_accuracy: %s\n", err);
+    return -1;
+  }
+  AccuracyConfig reference;
+  accuracy_config_reference(&reference);
+  const double ref_ms = time_accuracy(run, &setup, &reference, &sr->scene, &sr->buf, sr->ref);
+  ImageError none = compare_rgb(sr->ref, sr->ref, sr->pixels);
+  record(run, sr->name, frame, "reference", "accurate", ref_ms, ref_ms, &none);
+  fast_rows(run, sr, &setup, frame, ref_ms);
+  trade_rows(run, sr, &setup, frame, &reference, ref_ms);
+  if (lights_row(run, sr, &setup, frame)) return -1;
+  tessellation_rows(run, sr, &setup, frame, &reference);
+  fflush(stdout);
+  return 0;
+}
+
+static int run_scene(Run* run, const char* name, const int* frames, int num_frames) {
+  SceneRun sr;
+  if (scene_run_open(run, name, &sr)) return -1;
+  for (int f = 0; f < num_frames; f++)
+    if (run_frame(run, &sr, frames[f])) return -1;
+  scene_run_close(&sr);
   return 0;
 }
 
@@ -432,15 +479,16 @@ static int parse_int(const char* opt, const char* text, int lo, int hi, int* out
   return 0;
 }
 
-int main(int argc, char** argv) {
-  Run run;
-  memset(&run, 0, sizeof run);
-  run.res = 256;
-  run.repeat = 1;
+/* What the command line asks for, beyond Run's resolution and repeat count. */
+struct Args {
   const char* scenes[MAX_SCENES];
-  int num_scenes = 0, frames[MAX_FRAMES], num_frames = 0, extremes = 0;
-  const char* csv_path = 0;
-  const char* plot_prefix = 0;
+  int num_scenes, frames[MAX_FRAMES], num_frames, extremes;
+  const char* csv_path;
+  const char* plot_prefix;
+};
+
+/* -1 to go on, or the exit status (0 after --help, 2 with the message printed). */
+static int parse_args(int argc, char** argv, Run* run, Args* args) {
   for (int i = 1; i < argc; i++) {
     const char* a = argv[i];
     const int has_value = i + 1 < argc;
@@ -448,7 +496,7 @@ int main(int argc, char** argv) {
       usage(stdout);
       return 0;
     } else if (!strcmp(a, "--extremes")) {
-      extremes = 1;
+      args->extremes = 1;
     } else if (!strcmp(a, "--scene") || !strcmp(a, "--frame") || !strcmp(a, "--res") || !strcmp(a, "--repeat") ||
                !strcmp(a, "--csv") || !strcmp(a, "--plot")) {
       if (!has_value) {
@@ -461,25 +509,25 @@ int main(int argc, char** argv) {
           fprintf(stderr, "delta_accuracy: --scene: '%s' is not one of the SPD scenes\n", v);
           return 2;
         }
-        if (num_scenes == MAX_SCENES) {
+        if (args->num_scenes == MAX_SCENES) {
           fprintf(stderr, "delta_accuracy: at most %d --scene\n", MAX_SCENES);
           return 2;
         }
-        scenes[num_scenes++] = v;
+        args->scenes[args->num_scenes++] = v;
       } else if (!strcmp(a, "--frame")) {
-        if (num_frames == MAX_FRAMES) {
+        if (args->num_frames == MAX_FRAMES) {
           fprintf(stderr, "delta_accuracy: at most %d --frame\n", MAX_FRAMES);
           return 2;
         }
-        if (parse_int(a, v, 1, NUM_FRAMES, &frames[num_frames++])) return 2;
+        if (parse_int(a, v, 1, NUM_FRAMES, &args->frames[args->num_frames++])) return 2;
       } else if (!strcmp(a, "--res")) {
-        if (parse_int(a, v, RENDER_MIN_RES, RENDER_MAX_RES, &run.res)) return 2;
+        if (parse_int(a, v, RENDER_MIN_RES, RENDER_MAX_RES, &run->res)) return 2;
       } else if (!strcmp(a, "--repeat")) {
-        if (parse_int(a, v, 1, 100, &run.repeat)) return 2;
+        if (parse_int(a, v, 1, 100, &run->repeat)) return 2;
       } else if (!strcmp(a, "--csv")) {
-        csv_path = v;
+        args->csv_path = v;
       } else {
-        plot_prefix = v;
+        args->plot_prefix = v;
       }
     } else {
       fprintf(stderr, "delta_accuracy: unknown option '%s'\n", a);
@@ -487,58 +535,87 @@ int main(int argc, char** argv) {
       return 2;
     }
   }
-  if (extremes) return run_extremes(run.res);
-  if (num_scenes == 0) {
+  return -1;
+}
+
+/* What is not given: the five scenes in Table 2's order, frames 1, 10 and 20. */
+static void default_args(Args* args) {
+  if (args->num_scenes == 0) {
     const char* order[] = {"mountain", "tree", "tetra", "lattice", "teapot"}; /* Table 2's order */
-    for (int i = 0; i < 5; i++) scenes[num_scenes++] = order[i];
+    for (int i = 0; i < 5; i++) args->scenes[args->num_scenes++] = order[i];
   }
-  if (num_frames == 0) {
-    frames[0] = 1;
-    frames[1] = 10;
-    frames[2] = 20;
-    num_frames = 3;
+  if (args->num_frames == 0) {
+    args->frames[0] = 1;
+    args->frames[1] = 10;
+    args->frames[2] = 20;
+    args->num_frames = 3;
   }
-  if (plot_prefix) { /* an unwritable place is reported before the long run, not after it */
+}
+
+/* The output files' places are tried before the long run, not after it; the CSV is opened with
+ * its header. 0, or -1 with the message printed. */
+static int open_outputs(Run* run, const Args* args, char* csv_tmp, size_t csv_tmplen) {
+  if (args->plot_prefix) {
     char probe[512], tmp[600];
-    snprintf(probe, sizeof probe, "%s.dat", plot_prefix);
+    snprintf(probe, sizeof probe, "%s.dat", args->plot_prefix);
     FILE* f = open_temp(probe, tmp, sizeof tmp);
-    if (!f) return 1;
+    if (!f) return -1;
     fclose(f);
     remove(tmp);
   }
-  char csv_tmp[600];
-  if (csv_path) {
-    run.csv = open_temp(csv_path, csv_tmp, sizeof csv_tmp);
-    if (!run.csv) return 1;
-    fprintf(run.csv, "scene,frame,trade,setting,frame_ms,speedup_vs_reference,differing_pct,max_channel_error,"
-                     "mean_channel_error,psnr_db\n");
+  if (args->csv_path) {
+    run->csv = open_temp(args->csv_path, csv_tmp, csv_tmplen);
+    if (!run->csv) return -1;
+    fprintf(run->csv, "scene,frame,trade,setting,frame_ms,speedup_vs_reference,differing_pct,max_channel_error,"
+                      "mean_channel_error,psnr_db\n");
   }
+  return 0;
+}
+
+static void print_summary(const Run* run) {
+  printf("\nmean over scenes and frames\n%-12s %-22s %9s %8s %9s %7s\n", "trade", "setting", "frame ms", "vs ref",
+         "differ %", "PSNR");
+  for (int i = 0; i < run->num_summary; i++) {
+    const Summary* s = &run->summary[i];
+    printf("%-12s %-22s %9.2f %7.2fx %9.3f %7.2f\n", s->trade, s->setting, s->ms_sum / s->n, s->speedup_sum / s->n,
+           s->differing_sum / s->n, s->psnr_n ? s->psnr_sum / s->psnr_n : INFINITY);
+  }
+}
+
+int main(int argc, char** argv) {
+  Run run;
+  memset(&run, 0, sizeof run);
+  run.res = 256;
+  run.repeat = 1;
+  Args args;
+  memset(&args, 0, sizeof args);
+  const int parsed = parse_args(argc, argv, &run, &args);
+  if (parsed >= 0) return parsed;
+  if (args.extremes) return run_extremes(run.res);
+  default_args(&args);
+  char csv_tmp[600];
+  if (open_outputs(&run, &args, csv_tmp, sizeof csv_tmp)) return 1;
   printf("%d x %d, CPU time of this thread, best of %d; errors against the accurate reference "
          "(tessellation: against the finest level)\n",
          run.res, run.res, run.repeat);
   printf("%-8s %5s  %-12s %-22s %9s %8s %9s %4s %8s %7s\n", "scene", "frame", "trade", "setting", "frame ms",
          "vs ref", "differ %", "max", "mean", "PSNR");
-  for (int s = 0; s < num_scenes; s++)
-    if (run_scene(&run, scenes[s], frames, num_frames)) {
+  for (int s = 0; s < args.num_scenes; s++)
+    if (run_scene(&run, args.scenes[s], args.frames, args.num_frames)) {
       if (run.csv) {
         fclose(run.csv);
         remove(csv_tmp);
       }
       return 1;
     }
-  if (run.csv && close_rename(run.csv, csv_tmp, csv_path)) return 1;
-  printf("\nmean over scenes and frames\n%-12s %-22s %9s %8s %9s %7s\n", "trade", "setting", "frame ms", "vs ref",
-         "differ %", "PSNR");
-  for (int i = 0; i < run.num_summary; i++) {
-    const Summary* s = &run.summary[i];
-    printf("%-12s %-22s %9.2f %7.2fx %9.3f %7.2f\n", s->trade, s->setting, s->ms_sum / s->n, s->speedup_sum / s->n,
-           s->differing_sum / s->n, s->psnr_n ? s->psnr_sum / s->psnr_n : INFINITY);
-  }
-  if (plot_prefix) {
-    if (write_plot(&run, plot_prefix)) return 1;
+  if (run.csv && close_rename(run.csv, csv_tmp, args.csv_path)) return 1;
+  print_summary(&run);
+  if (args.plot_prefix) {
+    if (write_plot(&run, args.plot_prefix)) return 1;
     char cmd[1200];
-    snprintf(cmd, sizeof cmd, "command -v gnuplot >/dev/null 2>&1 && gnuplot '%s.gp'", plot_prefix);
-    if (system(cmd) != 0) fprintf(stderr, "delta_accuracy: gnuplot did not run; %s.gp is there to plot\n", plot_prefix);
+    snprintf(cmd, sizeof cmd, "command -v gnuplot >/dev/null 2>&1 && gnuplot '%s.gp'", args.plot_prefix);
+    if (system(cmd) != 0)
+      fprintf(stderr, "delta_accuracy: gnuplot did not run; %s.gp is there to plot\n", args.plot_prefix);
   }
   return 0;
 }
