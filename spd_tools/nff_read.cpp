@@ -123,156 +123,180 @@ static int push_tess(Scene* s, int64_t* cap, const TessTriangle* t, int count, c
   return 0;
 }
 
-static int parse(NffParser* p, Scene* s, const NffReadOptions* o) {
-  int64_t cap = 0;
-  float rgb[3] = {1.0f, 1.0f, 1.0f}; /* NFF gives no default material; white, Kd 1 */
-  int sphere_res = o->sphere_resolution ? o->sphere_resolution : 4;
-  int cone_res = o->cone_resolution ? o->cone_resolution : 4;
-  if (sphere_res < 1 || sphere_res > 64 || cone_res < 1 || cone_res > 64)
-    return spd_fail(p->err, p->errlen, "%s: tessellation resolution out of range 1..64", p->path);
-  TessTriangle* tess = (TessTriangle*)malloc(
-      sizeof(TessTriangle) * (size_t)(tess_sphere_count(sphere_res) > tess_cone_count(cone_res)
-                                          ? tess_sphere_count(sphere_res)
-                                          : tess_cone_count(cone_res)));
-  double* poly = NULL;
-  size_t poly_cap = 0;
-  int rc = 0;
-  if (!tess) return spd_fail(p->err, p->errlen, "%s: out of memory", p->path);
-#define NFF_TRY(x) \
-  do {             \
-    if ((x) != 0) { rc = -1; goto done; } \
-  } while (0)
-#define NFF_OOM() \
-  do { rc = spd_fail(p->err, p->errlen, "%s:%d: out of memory", p->path, p->token_line); goto done; } while (0)
-  for (char* t; (t = next_token(p)) != NULL;) {
-    int line = p->token_line;
-    double v[8];
-    if (!strcmp(t, "v")) {
-      NFF_TRY(expect_keyword(p, "from"));
-      NFF_TRY(read_numbers(p, v, 3, "from"));
-      for (int i = 0; i < 3; i++) s->view.from[i] = (float)v[i];
-      NFF_TRY(expect_keyword(p, "at"));
-      NFF_TRY(read_numbers(p, v, 3, "at"));
-      for (int i = 0; i < 3; i++) s->view.at[i] = (float)v[i];
-      NFF_TRY(expect_keyword(p, "up"));
-      NFF_TRY(read_numbers(p, v, 3, "up"));
-      for (int i = 0; i < 3; i++) s->view.up[i] = (float)v[i];
-      NFF_TRY(expect_keyword(p, "angle"));
-      NFF_TRY(read_numbers(p, v, 1, "angle"));
-      if (!(v[0] > 0.0 && v[0] < 180.0)) {
-        rc = spd_fail(p->err, p->errlen, "%s:%d: angle %g outside (0, 180) degrees", p->path,
-                      p->token_line, v[0]);
-        goto done;
-      }
-      s->view.angle_deg = (float)v[0];
-      NFF_TRY(expect_keyword(p, "hither"));
-      NFF_TRY(read_numbers(p, v, 1, "hither"));
-      if (v[0] < 0.0) {
-        rc = spd_fail(p->err, p->errlen, "%s:%d: negative hither %g", p->path, p->token_line, v[0]);
-        goto done;
-      }
-      s->view.hither = (float)v[0];
-      NFF_TRY(expect_keyword(p, "resolution"));
-      NFF_TRY(read_numbers(p, v, 2, "resolution"));
-      if (v[0] != floor(v[0]) || v[1] != floor(v[1]) || v[0] < 1 || v[1] < 1 || v[0] > 65536 ||
-          v[1] > 65536) {
-        rc = spd_fail(p->err, p->errlen, "%s:%d: resolution %g %g must be integers 1..65536",
-                      p->path, p->token_line, v[0], v[1]);
-        goto done;
-      }
-      s->view.xres = (int32_t)v[0];
-      s->view.yres = (int32_t)v[1];
-    } else if (!strcmp(t, "b")) {
-      NFF_TRY(read_numbers(p, v, 3, "b"));
-      for (int i = 0; i < 3; i++) s->background[i] = (float)v[i];
-    } else if (!strcmp(t, "l")) {
-      NFF_TRY(read_numbers(p, v, 3, "l"));
-      v[3] = v[4] = v[5] = 1.0;
-      if (next_is_number(p)) NFF_TRY(read_numbers(p, v + 3, 3, "l (colour)"));
-      if (s->num_lights >= SCENE_MAX_LIGHTS) {
-        rc = spd_fail(p->err, p->errlen, "%s:%d: more than %d lights", p->path, line,
-                      SCENE_MAX_LIGHTS);
-        goto done;
-      }
-      SceneLight* l = &s->lights[s->num_lights++];
-      for (int i = 0; i < 3; i++) {
-        l->pos[i] = (float)v[i];
-        l->rgb[i] = (float)v[3 + i];
-      }
-    } else if (!strcmp(t, "f")) {
-      NFF_TRY(read_numbers(p, v, 8, "f"));
-      for (int i = 0; i < 3; i++) {
-        if (!fits_float(v[3] * v[i])) {
-          rc = spd_fail(p->err, p->errlen, "%s:%d: 'f': Kd x colour is beyond the float range",
-                        p->path, line);
-          goto done;
-        }
-        rgb[i] = (float)(v[3] * v[i]);
-      }
-    } else if (!strcmp(t, "s")) {
-      NFF_TRY(read_numbers(p, v, 4, "s"));
-      if (v[3] == 0.0) {
-        rc = spd_fail(p->err, p->errlen, "%s:%d: sphere of radius 0", p->path, line);
-        goto done;
-      }
-      if (o->triangles_only) continue;
-      int n = tess_sphere(v, v[3], sphere_res, tess);
-      if (!triangles_fit_float(tess, n)) {
-        rc = spd_fail(p->err, p->errlen, "%s:%d: 's': the sphere reaches beyond the float range",
-                      p->path, line);
-        goto done;
-      }
-      if (push_tess(s, &cap, tess, n, rgb) != 0) NFF_OOM();
-    } else if (!strcmp(t, "c")) {
-      NFF_TRY(read_numbers(p, v, 8, "c"));
-      if (v[0] == v[4] && v[1] == v[5] && v[2] == v[6]) {
-        rc = spd_fail(p->err, p->errlen, "%s:%d: cone with base = apex", p->path, line);
-        goto done;
-      }
-      if (o->triangles_only) continue;
-      int n = tess_cone(v, v[3], v + 4, v[7], cone_res, tess);
-      if (!triangles_fit_float(tess, n)) {
-        rc = spd_fail(p->err, p->errlen, "%s:%d: 'c': the cone reaches beyond the float range",
-                      p->path, line);
-        goto done;
-      }
-      if (push_tess(s, &cap, tess, n, rgb) != 0) NFF_OOM();
-    } else if (!strcmp(t, "p") || !strcmp(t, "pp")) {
-      int with_normals = t[1] == 'p';
-      const char* what = with_normals ? "pp" : "p";
-      int n = 0;
-      NFF_TRY(read_count(p, what, &n));
-      int per = with_normals ? 6 : 3;
-      if ((size_t)n * 3 > poly_cap) {
-        poly_cap = (size_t)n * 3;
-        double* grown = (double*)realloc(poly, poly_cap * sizeof(double));
-        if (!grown) NFF_OOM();
-        poly = grown;
-      }
-      for (int i = 0; i < n; i++) {
-        NFF_TRY(read_numbers(p, v, per, what));
-        memcpy(poly + 3 * i, v, 3 * sizeof(double));
-      }
-      if (o->triangles_only && n > 3) continue;
-      /* fan from vertex 0 (NFF: convex, CCW as seen from the front) */
-      for (int i = 1; i + 1 < n; i++) {
-        double tri[3][3];
-        memcpy(tri[0], poly, sizeof tri[0]);
-        memcpy(tri[1], poly + 3 * i, sizeof tri[1]);
-        memcpy(tri[2], poly + 3 * (i + 1), sizeof tri[2]);
-        if (scene_push_triangle(s, &cap, tri, rgb) != 0) NFF_OOM();
-      }
-    } else {
-      rc = spd_fail(p->err, p->errlen, "%s:%d: unknown NFF entity '%s'", p->path, line, t);
-      goto done;
-    }
+/* What the entities of one file share: the current material, the tessellation settings and
+ * buffers, the scene's triangle capacity. */
+struct NffState {
+  const NffReadOptions* o;
+  int64_t cap;
+  float rgb[3];
+  int sphere_res, cone_res;
+  TessTriangle* tess; /* room for one sphere or cone */
+  double* poly;       /* one polygon's vertices */
+  size_t poly_cap;
+};
+
+static int out_of_memory(NffParser* p) {
+  return spd_fail(p->err, p->errlen, "%s:%d: out of memory", p->path, p->token_line);
+}
+
+/* 'v': from, at, up, angle, hither, resolution, each after its keyword. */
+static int parse_view(NffParser* p, Scene* s) {
+  double v[8];
+  if (expect_keyword(p, "from") != 0 || read_numbers(p, v, 3, "from") != 0) return -1;
+  for (int i = 0; i < 3; i++) s->view.from[i] = (float)v[i];
+  if (expect_keyword(p, "at") != 0 || read_numbers(p, v, 3, "at") != 0) return -1;
+  for (int i = 0; i < 3; i++) s->view.at[i] = (float)v[i];
+  if (expect_keyword(p, "up") != 0 || read_numbers(p, v, 3, "up") != 0) return -1;
+  for (int i = 0; i < 3; i++) s->view.up[i] = (float)v[i];
+  if (expect_keyword(p, "angle") != 0 || read_numbers(p, v, 1, "angle") != 0) return -1;
+  if (!(v[0] > 0.0 && v[0] < 180.0))
+    return spd_fail(p->err, p->errlen, "%s:%d: angle %g outside (0, 180) degrees", p->path, p->token_line, v[0]);
+  s->view.angle_deg = (float)v[0];
+  if (expect_keyword(p, "hither") != 0 || read_numbers(p, v, 1, "hither") != 0) return -1;
+  if (v[0] < 0.0) return spd_fail(p->err, p->errlen, "%s:%d: negative hither %g", p->path, p->token_line, v[0]);
+  s->view.hither = (float)v[0];
+  if (expect_keyword(p, "resolution") != 0 || read_numbers(p, v, 2, "resolution") != 0) return -1;
+  if (v[0] != floor(v[0]) || v[1] != floor(v[1]) || v[0] < 1 || v[1] < 1 || v[0] > 65536 || v[1] > 65536)
+    return spd_fail(p->err, p->errlen, "%s:%d: resolution %g %g must be integers 1..65536", p->path,
+                    p->token_line, v[0], v[1]);
+  s->view.xres = (int32_t)v[0];
+  s->view.yres = (int32_t)v[1];
+  return 0;
+}
+
+/* 'b': the background colour. */
+static int parse_background(NffParser* p, Scene* s) {
+  double v[3];
+  if (read_numbers(p, v, 3, "b") != 0) return -1;
+  for (int i = 0; i < 3; i++) s->background[i] = (float)v[i];
+  return 0;
+}
+
+/* 'l': a position and an optional colour (white when absent). */
+static int parse_light(NffParser* p, Scene* s, int line) {
+  double v[8];
+  if (read_numbers(p, v, 3, "l") != 0) return -1;
+  v[3] = v[4] = v[5] = 1.0;
+  if (next_is_number(p) && read_numbers(p, v + 3, 3, "l (colour)") != 0) return -1;
+  if (s->num_lights >= SCENE_MAX_LIGHTS)
+    return spd_fail(p->err, p->errlen, "%s:%d: more than %d lights", p->path, line, SCENE_MAX_LIGHTS);
+  SceneLight* l = &s->lights[s->num_lights++];
+  for (int i = 0; i < 3; i++) {
+    l->pos[i] = (float)v[i];
+    l->rgb[i] = (float)v[3 + i];
   }
-done:
-  free(tess);
-  free(poly);
+  return 0;
+}
+
+/* 'f': the material of what follows; only Kd x colour is kept. */
+static int parse_fill(NffParser* p, NffState* st, int line) {
+  double v[8];
+  if (read_numbers(p, v, 8, "f") != 0) return -1;
+  for (int i = 0; i < 3; i++) {
+    if (!fits_float(v[3] * v[i]))
+      return spd_fail(p->err, p->errlen, "%s:%d: 'f': Kd x colour is beyond the float range", p->path, line);
+    st->rgb[i] = (float)(v[3] * v[i]);
+  }
+  return 0;
+}
+
+/* 's': centre and radius, tessellated (checked only, with triangles_only). */
+static int parse_sphere(NffParser* p, Scene* s, NffState* st, int line) {
+  double v[8];
+  if (read_numbers(p, v, 4, "s") != 0) return -1;
+  if (v[3] == 0.0) return spd_fail(p->err, p->errlen, "%s:%d: sphere of radius 0", p->path, line);
+  if (st->o->triangles_only) return 0;
+  int n = tess_sphere(v, v[3], st->sphere_res, st->tess);
+  if (!triangles_fit_float(st->tess, n))
+    return spd_fail(p->err, p->errlen, "%s:%d: 's': the sphere reaches beyond the float range", p->path, line);
+  if (push_tess(s, &st->cap, st->tess, n, st->rgb) != 0) return out_of_memory(p);
+  return 0;
+}
+
+/* 'c': base centre and radius, apex centre and radius, tessellated (checked only, with
+ * triangles_only). */
+static int parse_cone(NffParser* p, Scene* s, NffState* st, int line) {
+  double v[8];
+  if (read_numbers(p, v, 8, "c") != 0) return -1;
+  if (v[0] == v[4] && v[1] == v[5] && v[2] == v[6])
+    return spd_fail(p->err, p->errlen, "%s:%d: cone with base = apex", p->path, line);
+  if (st->o->triangles_only) return 0;
+  int n = tess_cone(v, v[3], v + 4, v[7], st->cone_res, st->tess);
+  if (!triangles_fit_float(st->tess, n))
+    return spd_fail(p->err, p->errlen, "%s:%d: 'c': the cone reaches beyond the float range", p->path, line);
+  if (push_tess(s, &st->cap, st->tess, n, st->rgb) != 0) return out_of_memory(p);
+  return 0;
+}
+
+/* 'p' or 'pp' (with normals, which are read and dropped): a vertex count and the vertices, as
+ * a fan of triangles (only triangles are kept, with triangles_only). */
+static int parse_polygon(NffParser* p, Scene* s, NffState* st, int with_normals) {
+  double v[8];
+  const char* what = with_normals ? "pp" : "p";
+  int n = 0;
+  if (read_count(p, what, &n) != 0) return -1;
+  int per = with_normals ? 6 : 3;
+  if ((size_t)n * 3 > st->poly_cap) {
+    st->poly_cap = (size_t)n * 3;
+    double* grown = (double*)realloc(st->poly, st->poly_cap * sizeof(double));
+    if (!grown) return out_of_memory(p);
+    st->poly = grown;
+  }
+  for (int i = 0; i < n; i++) {
+    if (read_numbers(p, v, per, what) != 0) return -1;
+    memcpy(st->poly + 3 * i, v, 3 * sizeof(double));
+  }
+  if (st->o->triangles_only && n > 3) return 0;
+  /* fan from vertex 0 (NFF: convex, CCW as seen from the front) */
+  for (int i = 1; i + 1 < n; i++) {
+    double tri[3][3];
+    memcpy(tri[0], st->poly, sizeof tri[0]);
+    memcpy(tri[1], st->poly + 3 * i, sizeof tri[1]);
+    memcpy(tri[2], st->poly + 3 * (i + 1), sizeof tri[2]);
+    if (scene_push_triangle(s, &st->cap, tri, st->rgb) != 0) return out_of_memory(p);
+  }
+  return 0;
+}
+
+static int parse(NffParser* p, Scene* s, const NffReadOptions* o) {
+  NffState st;
+  st.o = o;
+  st.cap = 0;
+  for (int i = 0; i < 3; i++) st.rgb[i] = 1.0f; /* NFF gives no default material; white, Kd 1 */
+  st.sphere_res = o->sphere_resolution ? o->sphere_resolution : 4;
+  st.cone_res = o->cone_resolution ? o->cone_resolution : 4;
+  if (st.sphere_res < 1 || st.sphere_res > 64 || st.cone_res < 1 || st.cone_res > 64)
+    return spd_fail(p->err, p->errlen, "%s: tessellation resolution out of range 1..64", p->path);
+  st.tess = (TessTriangle*)malloc(
+      sizeof(TessTriangle) * (size_t)(tess_sphere_count(st.sphere_res) > tess_cone_count(st.cone_res)
+                                          ? tess_sphere_count(st.sphere_res)
+                                          : tess_cone_count(st.cone_res)));
+  st.poly = NULL;
+  st.poly_cap = 0;
+  if (!st.tess) return spd_fail(p->err, p->errlen, "%s: out of memory", p->path);
+  int rc = 0;
+  for (char* t; rc == 0 && (t = next_token(p)) != NULL;) {
+    int line = p->token_line; /* the entity's, for the messages about it as a whole */
+    if (!strcmp(t, "v"))
+      rc = parse_view(p, s);
+    else if (!strcmp(t, "b"))
+      rc = parse_background(p, s);
+    else if (!strcmp(t, "l"))
+      rc = parse_light(p, s, line);
+    else if (!strcmp(t, "f"))
+      rc = parse_fill(p, &st, line);
+    else if (!strcmp(t, "s"))
+      rc = parse_sphere(p, s, &st, line);
+    else if (!strcmp(t, "c"))
+      rc = parse_cone(p, s, &st, line);
+    else if (!strcmp(t, "p") || !strcmp(t, "pp"))
+      rc = parse_polygon(p, s, &st, t[1] == 'p');
+    else
+      rc = spd_fail(p->err, p->errlen, "%s:%d: unknown NFF entity '%s'", p->path, line, t);
+  }
+  free(st.tess);
+  free(st.poly);
   return rc;
-#undef NFF_TRY
-#undef NFF_OOM
 }
 
 /* Parse text[0..len) in place (text[len] == 0; the tokenizer writes NULs into it). */
