@@ -36,14 +36,32 @@ static int parse_int(const char* opt, const char* s, int* out) {
   return 0;
 }
 
-int main(int argc, char** argv) {
-  const char* scene = NULL;
-  const char* format = "tri";
-  const char* out_path = NULL;
-  int size_factor = 0, primitives = 0, count_only = 0;
-  int res_given[2] = {0, 0}; /* --sphere-res, --cone-res as typed (opts maps 0 to -1) */
+/* What the command line asks for. */
+struct Args {
+  const char* scene;
+  const char* format;
+  const char* out_path;
+  int size_factor, primitives, count_only;
+  int res_given[2]; /* --sphere-res, --cone-res as typed (opts maps 0 to -1) */
   SpdOptions opts;
-  spd_options_default(&opts);
+};
+
+/* --list: every scene with its default size factor, range and triangle count. */
+static void print_list(void) {
+  for (const char* const* n = spd_scene_names(); *n; n++) {
+    const char* formula = "";
+    int lo, hi;
+    spd_size_factor_range(*n, &lo, &hi);
+    /* the count first: it sets formula, and printf's arguments have no evaluation order */
+    long long count = (long long)spd_triangle_count(*n, 0, NULL, &formula);
+    printf("%-9s default size factor %3d (range %d..%d): %9lld triangles, T = %s\n", *n,
+           spd_default_size_factor(*n), lo, hi, count, formula ? formula : "?");
+  }
+}
+
+/* -1 to go on, or the exit status (0 after --help or --list, 2 with the message printed). */
+static int parse_args(int argc, char** argv, Args* args) {
+  SpdOptions* opts = &args->opts;
   for (int i = 1; i < argc; i++) {
     const char* a = argv[i];
     const char* next = i + 1 < argc ? argv[i + 1] : NULL;
@@ -51,19 +69,11 @@ int main(int argc, char** argv) {
       usage(stdout);
       return 0;
     } else if (!strcmp(a, "--list")) {
-      for (const char* const* n = spd_scene_names(); *n; n++) {
-        const char* formula = "";
-        int lo, hi;
-        spd_size_factor_range(*n, &lo, &hi);
-        /* the count first: it sets formula, and printf's arguments have no evaluation order */
-        long long count = (long long)spd_triangle_count(*n, 0, NULL, &formula);
-        printf("%-9s default size factor %3d (range %d..%d): %9lld triangles, T = %s\n", *n,
-               spd_default_size_factor(*n), lo, hi, count, formula ? formula : "?");
-      }
+      print_list();
       return 0;
     } else if (!strcmp(a, "-s") || !strcmp(a, "--size-factor")) {
-      if (parse_int(a, next, &size_factor) != 0) return 2;
-      if (size_factor == 0) {
+      if (parse_int(a, next, &args->size_factor) != 0) return 2;
+      if (args->size_factor == 0) {
         fprintf(stderr, "spdgen: size factor 0 is out of range (omit the option for the default)\n");
         return 2;
       }
@@ -73,94 +83,101 @@ int main(int argc, char** argv) {
         fprintf(stderr, "spdgen: --format must be tri or nff, got '%s'\n", next ? next : "(nothing)");
         return 2;
       }
-      format = next;
+      args->format = next;
       i++;
     } else if (!strcmp(a, "-o")) {
       if (!next || !*next) {
         fprintf(stderr, "spdgen: -o needs a file name\n");
         return 2;
       }
-      out_path = next;
+      args->out_path = next;
       i++;
     } else if (!strcmp(a, "--primitives")) {
-      primitives = 1;
+      args->primitives = 1;
     } else if (!strcmp(a, "--spheres")) {
-      opts.mountain_spheres = 1;
+      opts->mountain_spheres = 1;
     } else if (!strcmp(a, "--ground")) {
-      opts.tree_ground = 1;
+      opts->tree_ground = 1;
     } else if (!strcmp(a, "--checkerboard")) {
-      opts.teapot_checkerboard = 1;
+      opts->teapot_checkerboard = 1;
     } else if (!strcmp(a, "--sphere-res")) {
-      if (parse_int(a, next, &opts.sphere_resolution) != 0) return 2;
-      res_given[0] = opts.sphere_resolution;
-      if (opts.sphere_resolution == 0) opts.sphere_resolution = -1; /* 0 would mean default */
+      if (parse_int(a, next, &opts->sphere_resolution) != 0) return 2;
+      args->res_given[0] = opts->sphere_resolution;
+      if (opts->sphere_resolution == 0) opts->sphere_resolution = -1; /* 0 would mean default */
       i++;
     } else if (!strcmp(a, "--cone-res")) {
-      if (parse_int(a, next, &opts.cone_resolution) != 0) return 2;
-      res_given[1] = opts.cone_resolution;
-      if (opts.cone_resolution == 0) opts.cone_resolution = -1;
+      if (parse_int(a, next, &opts->cone_resolution) != 0) return 2;
+      args->res_given[1] = opts->cone_resolution;
+      if (opts->cone_resolution == 0) opts->cone_resolution = -1;
       i++;
     } else if (!strcmp(a, "--count")) {
-      count_only = 1;
+      args->count_only = 1;
     } else if (a[0] == '-' && a[1]) {
       fprintf(stderr, "spdgen: unknown option '%s' (see --help)\n", a);
       return 2;
-    } else if (!scene) {
-      scene = a;
+    } else if (!args->scene) {
+      args->scene = a;
     } else {
-      fprintf(stderr, "spdgen: more than one scene given ('%s' and '%s')\n", scene, a);
+      fprintf(stderr, "spdgen: more than one scene given ('%s' and '%s')\n", args->scene, a);
       return 2;
     }
   }
+  return -1;
+}
+
+/* Argument errors exit 2 before anything is generated (the generator checks again): a scene,
+ * one of SPD's, its size factor and the resolutions in range. 0, or 2 with the message printed. */
+static int check_args(const Args* args) {
+  const char* scene = args->scene;
   if (!scene) {
     usage(stderr);
     return 2;
   }
-  char err[512];
   if (!spd_is_scene(scene)) {
     fprintf(stderr, "spdgen: unknown scene '%s' (see --list)\n", scene);
     return 2;
   }
-  /* argument errors exit 2 before anything is generated; the generator checks again */
-  {
-    int lo, hi, sf = size_factor ? size_factor : spd_default_size_factor(scene);
-    spd_size_factor_range(scene, &lo, &hi);
-    if (sf < lo || sf > hi) {
-      fprintf(stderr, "spdgen: %s: size factor %d out of range %d..%d\n", scene, sf, lo, hi);
+  int lo, hi, sf = args->size_factor ? args->size_factor : spd_default_size_factor(scene);
+  spd_size_factor_range(scene, &lo, &hi);
+  if (sf < lo || sf > hi) {
+    fprintf(stderr, "spdgen: %s: size factor %d out of range %d..%d\n", scene, sf, lo, hi);
+    return 2;
+  }
+  const int res[2] = {args->opts.sphere_resolution, args->opts.cone_resolution};
+  const char* res_opt[2] = {"--sphere-res", "--cone-res"};
+  for (int k = 0; k < 2; k++)
+    if (res[k] != 0 && (res[k] < 1 || res[k] > 64)) {
+      fprintf(stderr, "spdgen: %s %d out of range 1..64\n", res_opt[k], args->res_given[k]);
       return 2;
     }
-    const int res[2] = {opts.sphere_resolution, opts.cone_resolution};
-    const char* res_opt[2] = {"--sphere-res", "--cone-res"};
-    for (int k = 0; k < 2; k++)
-      if (res[k] != 0 && (res[k] < 1 || res[k] > 64)) {
-        fprintf(stderr, "spdgen: %s %d out of range 1..64\n", res_opt[k], res_given[k]);
-        return 2;
-      }
+  return 0;
+}
+
+/* --count: the triangle count alone. The exit status. */
+static int print_count(const Args* args) {
+  const char* formula;
+  long long n = (long long)spd_triangle_count(args->scene, args->size_factor, &args->opts, &formula);
+  if (n < 0) {
+    int lo, hi;
+    spd_size_factor_range(args->scene, &lo, &hi);
+    fprintf(stderr, "spdgen: %s: size factor %d or a resolution out of range (size factor %d..%d)\n",
+            args->scene, args->size_factor, lo, hi);
+    return 2;
   }
-  if (count_only) {
-    const char* formula;
-    long long n = (long long)spd_triangle_count(scene, size_factor, &opts, &formula);
-    if (n < 0) {
-      int lo, hi;
-      spd_size_factor_range(scene, &lo, &hi);
-      fprintf(stderr, "spdgen: %s: size factor %d or a resolution out of range (size factor %d..%d)\n",
-              scene, size_factor, lo, hi);
-      return 2;
-    }
-    printf("%lld\n", n);
-    return 0;
-  }
-  char default_path[64];
-  if (!out_path) {
-    snprintf(default_path, sizeof default_path, "%s.%s", scene, format);
-    out_path = default_path;
-  }
-  if (!strcmp(format, "nff")) {
+  printf("%lld\n", n);
+  return 0;
+}
+
+/* The scene to out_path (NFF also to stdout as '-'). The exit status. */
+static int write_scene(const Args* args, const char* out_path) {
+  char err[512];
+  const char* scene = args->scene;
+  if (!strcmp(args->format, "nff")) {
     int rc;
     if (!strcmp(out_path, "-"))
-      rc = spd_write_nff_stream(stdout, scene, size_factor, &opts, !primitives, err, sizeof err);
+      rc = spd_write_nff_stream(stdout, scene, args->size_factor, &args->opts, !args->primitives, err, sizeof err);
     else
-      rc = spd_write_nff(out_path, scene, size_factor, &opts, !primitives, err, sizeof err);
+      rc = spd_write_nff(out_path, scene, args->size_factor, &args->opts, !args->primitives, err, sizeof err);
     if (rc != 0) {
       fprintf(stderr, "spdgen: %s\n", err);
       return 1;
@@ -173,7 +190,7 @@ int main(int argc, char** argv) {
   }
   Scene s;
   scene_init(&s);
-  if (spd_generate(scene, size_factor, &opts, &s, err, sizeof err) != 0 ||
+  if (spd_generate(scene, args->size_factor, &args->opts, &s, err, sizeof err) != 0 ||
       tri_write(out_path, &s, err, sizeof err) != 0) {
     fprintf(stderr, "spdgen: %s\n", err);
     scene_free(&s);
@@ -181,4 +198,23 @@ int main(int argc, char** argv) {
   }
   scene_free(&s);
   return 0;
+}
+
+int main(int argc, char** argv) {
+  Args args;
+  memset(&args, 0, sizeof args);
+  args.format = "tri";
+  spd_options_default(&args.opts);
+  int status = parse_args(argc, argv, &args);
+  if (status >= 0) return status;
+  status = check_args(&args);
+  if (status != 0) return status;
+  if (args.count_only) return print_count(&args);
+  char default_path[64];
+  const char* out_path = args.out_path;
+  if (!out_path) {
+    snprintf(default_path, sizeof default_path, "%s.%s", args.scene, args.format);
+    out_path = default_path;
+  }
+  return write_scene(&args, out_path);
 }
