@@ -205,179 +205,252 @@ struct Candidate {
   uint32_t mask;          /* then: its covered centres (raster_cover_small) */
 };
 
-static inline __attribute__((always_inline)) void render_loop(const FrameSetup* setup,
-                                                              const Triangle* tris, long count,
-                                                              ZBuffer* zbuf, PixelSink* sink,
-                                                              RenderStats* stats,
-                                                              const int with_sink) {
+/* The frame's constants of the passes below, set once per call: the columns of mvp, the guard
+ * band and the window mapping as vectors, the eye, and the settings the passes branch on. */
+struct LoopFrame {
+  v4f col0, col1, col2, col3;
+  v4f guard_limit, window_scale, window_offset, round_magic, one;
+  float ex, ey, ez;
+  int cull, discard, geometry_only;
+  int width, height;
+  int32_t screen_x, screen_y;
+};
+
+/* The counts of the unclipped path over a call. The passes count in their own locals (registers
+ * in their loops: measured, a struct counted into inside the loops was slower) and add to these
+ * once per block; the clipped path counts into a RenderStats, whose address it takes. */
+struct LoopCounts {
+  int64_t culled, rejected, subpixel, subpixel_discarded, no_pixel;
+  int64_t rasterised, fragments, written, emitted, area_count;
+  int64_t area_fixed; /* sum of area2, exact */
+  int64_t lit;
+};
+
+#define RENDER_INLINE static inline __attribute__((always_inline))
+
+RENDER_INLINE void loop_frame_init(const FrameSetup* setup, const WindowMap* map, const ZBuffer* zbuf,
+                                   LoopFrame* lf) {
+  const float* m = setup->mvp;
+  lf->col0 = (v4f){m[0], m[1], m[2], m[3]};
+  lf->col1 = (v4f){m[4], m[5], m[6], m[7]};
+  lf->col2 = (v4f){m[8], m[9], m[10], m[11]};
+  lf->col3 = (v4f){m[12], m[13], m[14], m[15]};
+  lf->guard_limit = (v4f){CLIP_GUARD_BAND, CLIP_GUARD_BAND, 1.0f, INFINITY};
+  lf->window_scale = (v4f){map->scale_x, map->scale_y, 0.5f, 0.0f};
+  lf->window_offset = (v4f){map->offset_x, map->offset_y, 0.5f, 0.0f};
+  lf->round_magic = (v4f){SNAP_ROUND_MAGIC, SNAP_ROUND_MAGIC, 0.0f, 0.0f};
+  lf->one = (v4f){1.0f, 1.0f, 1.0f, 1.0f};
+  lf->ex = setup->eye_world[0];
+  lf->ey = setup->eye_world[1];
+  lf->ez = setup->eye_world[2];
+  lf->cull = setup->cull_backfaces != 0;
+  lf->discard = setup->subpixel_mode == SUBPIXEL_DISCARD;
+  lf->geometry_only = setup->geometry_only;
+  lf->width = zbuf->width;
+  lf->height = zbuf->height;
+  lf->screen_x = lf->width * RASTER_ONE;
+  lf->screen_y = lf->height * RASTER_ONE;
+}
+
+/* 1-2: face normal, back-face culling seen from the eye (exact for perspective); the indices of
+ * the front faces into front. */
+RENDER_INLINE int cull_block(const LoopFrame* lf, const Triangle* block, int n, int32_t front[]) {
+  int num_front = 0;
+  for (int i = 0; i < n; i++) {
+    const float* p0 = block[i].v[0];
+    const float* p1 = block[i].v[1];
+    const float* p2 = block[i].v[2];
+    const float ax = p1[0] - p0[0], ay = p1[1] - p0[1], az = p1[2] - p0[2];
+    const float bx = p2[0] - p0[0], by = p2[1] - p0[1], bz = p2[2] - p0[2];
+    const float nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
+    const float facing = nx * (lf->ex - p0[0]) + ny * (lf->ey - p0[1]) + nz * (lf->ez - p0[2]);
+    front[num_front] = i;
+    num_front += (!lf->cull) | (facing > 0.0f);
+  }
+  return num_front;
+}
+
+/* 4-5: transformation, classification, snap, subpixel rule, pixel-centre box, for the front
+ * faces of a block. The triangles that will produce fragments into cand; those not inside the
+ * guard band go the clipped path (counted in s). The counters are the function's own locals
+ * (registers in the loop), added to n once per block. */
+RENDER_INLINE int snap_block(const FrameSetup* setup, const WindowMap* map, const LoopFrame* lf,
+                             const Triangle* block, const int32_t front[], int num_front, ZBuffer* zbuf,
+                             PixelSink* sink, RenderStats* s, LoopCounts* n, Candidate cand[]) {
+  int64_t n_rejected = 0, n_subpixel = 0, n_subpixel_discarded = 0, n_no_pixel = 0, area_count = 0;
+  int64_t area_fixed = 0;
+  int num_cand = 0;
+  for (int f = 0; f < num_front; f++) {
+    const int i = front[f];
+    const Triangle* tri = &block[i];
+    v4f clip[3];
+    for (int k = 0; k < 3; k++) {
+      const float* p = tri->v[k];
+      clip[k] = lf->col0 * p[0] + lf->col1 * p[1] + lf->col2 * p[2] + lf->col3;
+    }
+    /* inside the guard band and between near and far (which implies w > 0) -> accepted */
+    v4i inside = v4_inside(clip[0], lf->guard_limit) & v4_inside(clip[1], lf->guard_limit) &
+                 v4_inside(clip[2], lf->guard_limit);
+    if (!(inside[0] & inside[1] & inside[2] & inside[3])) {
+      float clip_xyzw[3][4];
+      memcpy(clip_xyzw, clip, sizeof clip_xyzw);
+      unsigned planes = classify(clip_xyzw);
+      if (planes == CLIP_REJECT) {
+        s->rejected++;
+      } else {
+        s->clipped++;
+        float normal[3];
+        face_normal(tri, normal);
+        render_clipped(setup, map, tri, normal, clip_xyzw, planes, zbuf, sink, s);
+      }
+      continue;
+    }
+    /* the snap: perspective divide, viewport, round to fixed point; window depth */
+    int32_t sx[3], sy[3];
+    float sz[3];
+    const v4f w = {clip[0][3], clip[1][3], clip[2][3], 1.0f};
+    const v4f inv_w = lf->one / w; /* the three divisions in one */
+    for (int k = 0; k < 3; k++) {
+      const v4f window = clip[k] * inv_w[k] * lf->window_scale + lf->window_offset;
+      const v4f rounded = (window + lf->round_magic) - lf->round_magic;
+      sx[k] = (int32_t)rounded[0];
+      sy[k] = (int32_t)rounded[1];
+      sz[k] = window[2];
+    }
+    const int64_t area2 = raster_area2(sx, sy);
+    /* culling on: only counter-clockwise survives the snap; off: clockwise is flipped */
+    const int flip = area2 < 0;
+    const int64_t area_abs = flip ? -area2 : area2;
+    int keep = lf->cull ? area2 > 0 : area2 != 0;
+    area_fixed += keep ? area_abs : 0;
+    area_count += keep;
+    const int subpixel = keep & (area_abs < SUBPIXEL_AREA2);
+    n_subpixel += subpixel;
+    const int dropped = subpixel & lf->discard;
+    n_subpixel_discarded += dropped;
+    n_no_pixel += !keep;
+    keep &= !dropped;
+    const int v1 = flip ? 2 : 1, v2 = 3 - v1;
+    Candidate* c = &cand[num_cand];
+    RasterTriangle* rt = &c->tri;
+    rt->x[0] = sx[0]; rt->y[0] = sy[0]; rt->z[0] = sz[0];
+    rt->x[1] = sx[v1]; rt->y[1] = sy[v1]; rt->z[1] = sz[v1];
+    rt->x[2] = sx[v2]; rt->y[2] = sy[v2]; rt->z[2] = sz[v2];
+    rt->area2 = area_abs;
+    c->index = i;
+    c->v1 = v1;
+    int32_t xmin, xmax, ymin, ymax;
+    const int has_pixel = raster_bbox(rt->x, rt->y, lf->width, lf->height, &c->i0, &c->i1, &c->j0, &c->j1,
+                                      &xmin, &xmax, &ymin, &ymax);
+    const int off = (xmax < 0) | (xmin > lf->screen_x) | (ymax < 0) | (ymin > lf->screen_y);
+    const int beyond = (!has_pixel) & off;
+    n_rejected += keep & beyond;
+    n_no_pixel += keep & (!has_pixel) & !beyond;
+    num_cand += keep & has_pixel;
+  }
+  n->rejected += n_rejected;
+  n->subpixel += n_subpixel;
+  n->subpixel_discarded += n_subpixel_discarded;
+  n->no_pixel += n_no_pixel;
+  n->area_count += area_count;
+  n->area_fixed += area_fixed;
+  return num_cand;
+}
+
+/* A small box: which centres are really covered, before any lighting; the indices of the
+ * candidates that cover one into covering. */
+RENDER_INLINE int cover_block(Candidate cand[], int num_cand, int32_t covering[]) {
+  int num_covering = 0;
+  for (int k = 0; k < num_cand; k++) {
+    Candidate* c = &cand[k];
+    const int nx = c->i1 - c->i0 + 1, ny = c->j1 - c->j0 + 1;
+    c->small = (nx <= RASTER_SMALL) & (ny <= RASTER_SMALL);
+    int covers = 1;
+    if (c->small) {
+      raster_edges(&c->tri, c->i0, c->j0, &c->edges);
+      c->mask = raster_cover_small(&c->edges, nx, ny);
+      covers = c->mask != 0u;
+    }
+    covering[num_covering] = k;
+    num_covering += covers;
+  }
+  return num_covering;
+}
+
+/* 3: lighting, only for triangles that will produce fragments; 6-7: scan conversion. */
+RENDER_INLINE void light_and_scan_block(const FrameSetup* setup, const LoopFrame* lf, const Triangle* block,
+                                        Candidate cand[], const int32_t covering[], int num_covering,
+                                        ZBuffer* zbuf, PixelSink* sink, const int with_sink, LoopCounts* n) {
+  int64_t n_rasterised = 0, n_fragments = 0, n_written = 0, n_emitted = 0; /* registers, as above */
+  for (int q = 0; q < num_covering; q++) {
+    Candidate* c = &cand[covering[q]];
+    const Triangle* tri = &block[c->index];
+    float normal[3];
+    face_normal(tri, normal);
+    light_triangle(setup, normal, tri->v[0], tri->v[c->v1], tri->v[3 - c->v1], tri->rgb, c->tri.rgb);
+    if (lf->geometry_only) continue;
+    n_rasterised++;
+    if (c->small)
+      raster_small(&c->tri, &c->edges, c->mask, c->i0, c->j0, zbuf, sink, with_sink, &n_fragments,
+                   &n_written, &n_emitted);
+    else
+      raster_scan(&c->tri, c->i0, c->i1, c->j0, c->j1, zbuf, sink, with_sink, &n_fragments,
+                  &n_written, &n_emitted);
+  }
+  n->rasterised += n_rasterised;
+  n->fragments += n_fragments;
+  n->written += n_written;
+  n->emitted += n_emitted;
+}
+
+/* The unclipped path's counts into s, which holds the clipped path's. */
+RENDER_INLINE void add_counts(const LoopCounts* n, long count, RenderStats* s) {
+  s->triangles_in = count;
+  s->culled += n->culled;
+  s->rejected += n->rejected;
+  s->subpixel += n->subpixel;
+  s->subpixel_discarded += n->subpixel_discarded;
+  s->no_pixel += n->no_pixel;
+  s->rasterised += n->rasterised;
+  s->fragments += n->fragments;
+  s->fragments_written += n->written;
+  s->fragments_emitted += n->emitted;
+  s->lit += n->lit;
+  s->area_sum += (double)n->area_fixed / (double)SUBPIXEL_AREA2;
+  s->area_count += n->area_count;
+  s->trivially_accepted = s->triangles_in - s->culled - s->rejected - s->clipped;
+}
+
+RENDER_INLINE void render_loop(const FrameSetup* setup, const Triangle* tris, long count, ZBuffer* zbuf,
+                               PixelSink* sink, RenderStats* stats, const int with_sink) {
   RenderStats s; /* the clipped path's counts */
   render_stats_clear(&s);
   WindowMap map;
   window_map_init(setup, &map);
-  const float* m = setup->mvp;
-  const v4f col0 = {m[0], m[1], m[2], m[3]}, col1 = {m[4], m[5], m[6], m[7]};
-  const v4f col2 = {m[8], m[9], m[10], m[11]}, col3 = {m[12], m[13], m[14], m[15]};
-  const v4f guard_limit = {CLIP_GUARD_BAND, CLIP_GUARD_BAND, 1.0f, INFINITY};
-  const v4f window_scale = {map.scale_x, map.scale_y, 0.5f, 0.0f};
-  const v4f window_offset = {map.offset_x, map.offset_y, 0.5f, 0.0f};
-  const v4f round_magic = {SNAP_ROUND_MAGIC, SNAP_ROUND_MAGIC, 0.0f, 0.0f};
-  const v4f one = {1.0f, 1.0f, 1.0f, 1.0f};
-  const float ex = setup->eye_world[0], ey = setup->eye_world[1], ez = setup->eye_world[2];
-  const int cull = setup->cull_backfaces != 0;
-  const int discard = setup->subpixel_mode == SUBPIXEL_DISCARD;
-  const int geometry_only = setup->geometry_only;
-  const int width = zbuf->width, height = zbuf->height;
-  const int32_t screen_x = width * RASTER_ONE, screen_y = height * RASTER_ONE;
-  /* counters in locals (registers), not in s, whose address the clipped path takes */
-  int64_t n_culled = 0, n_rejected = 0, n_subpixel = 0, n_subpixel_discarded = 0, n_no_pixel = 0;
-  int64_t n_rasterised = 0, n_fragments = 0, n_written = 0, n_emitted = 0, area_count = 0;
-  int64_t area_fixed = 0; /* sum of area2, exact */
-  int64_t n_lit = 0;
+  LoopFrame lf;
+  loop_frame_init(setup, &map, zbuf, &lf);
+  LoopCounts n;
+  memset(&n, 0, sizeof n);
   int32_t front[RENDER_BLOCK], covering[RENDER_BLOCK];
   Candidate cand[RENDER_BLOCK];
 
   for (long base = 0; base < count; base += RENDER_BLOCK) {
     const Triangle* block = tris + base;
-    const int n = count - base < RENDER_BLOCK ? (int)(count - base) : RENDER_BLOCK;
-
-    /* 1-2: face normal, back-face culling seen from the eye (exact for perspective) */
-    int num_front = 0;
-    for (int i = 0; i < n; i++) {
-      const float* p0 = block[i].v[0];
-      const float* p1 = block[i].v[1];
-      const float* p2 = block[i].v[2];
-      const float ax = p1[0] - p0[0], ay = p1[1] - p0[1], az = p1[2] - p0[2];
-      const float bx = p2[0] - p0[0], by = p2[1] - p0[1], bz = p2[2] - p0[2];
-      const float nx = ay * bz - az * by, ny = az * bx - ax * bz, nz = ax * by - ay * bx;
-      const float facing = nx * (ex - p0[0]) + ny * (ey - p0[1]) + nz * (ez - p0[2]);
-      front[num_front] = i;
-      num_front += (!cull) | (facing > 0.0f);
-    }
-    n_culled += n - num_front;
-
-    /* 4-5: transformation, classification, snap, subpixel rule, pixel-centre box */
-    int num_cand = 0;
-    for (int f = 0; f < num_front; f++) {
-      const int i = front[f];
-      const Triangle* tri = &block[i];
-      v4f clip[3];
-      for (int k = 0; k < 3; k++) {
-        const float* p = tri->v[k];
-        clip[k] = col0 * p[0] + col1 * p[1] + col2 * p[2] + col3;
-      }
-      /* inside the guard band and between near and far (which implies w > 0) -> accepted */
-      v4i inside = v4_inside(clip[0], guard_limit) & v4_inside(clip[1], guard_limit) & v4_inside(clip[2], guard_limit);
-      if (!(inside[0] & inside[1] & inside[2] & inside[3])) {
-        float clip_xyzw[3][4];
-        memcpy(clip_xyzw, clip, sizeof clip_xyzw);
-        unsigned planes = classify(clip_xyzw);
-        if (planes == CLIP_REJECT) {
-          s.rejected++;
-        } else {
-          s.clipped++;
-          float normal[3];
-          face_normal(tri, normal);
-          render_clipped(setup, &map, tri, normal, clip_xyzw, planes, zbuf, with_sink ? sink : 0, &s);
-        }
-        continue;
-      }
-      /* the snap: perspective divide, viewport, round to fixed point; window depth */
-      int32_t sx[3], sy[3];
-      float sz[3];
-      const v4f w = {clip[0][3], clip[1][3], clip[2][3], 1.0f};
-      const v4f inv_w = one / w; /* the three divisions in one */
-      for (int k = 0; k < 3; k++) {
-        const v4f window = clip[k] * inv_w[k] * window_scale + window_offset;
-        const v4f rounded = (window + round_magic) - round_magic;
-        sx[k] = (int32_t)rounded[0];
-        sy[k] = (int32_t)rounded[1];
-        sz[k] = window[2];
-      }
-      const int64_t area2 = raster_area2(sx, sy);
-      /* culling on: only counter-clockwise survives the snap; off: clockwise is flipped */
-      const int flip = area2 < 0;
-      const int64_t area_abs = flip ? -area2 : area2;
-      int keep = cull ? area2 > 0 : area2 != 0;
-      area_fixed += keep ? area_abs : 0;
-      area_count += keep;
-      const int subpixel = keep & (area_abs < SUBPIXEL_AREA2);
-      n_subpixel += subpixel;
-      const int dropped = subpixel & discard;
-      n_subpixel_discarded += dropped;
-      n_no_pixel += !keep;
-      keep &= !dropped;
-      const int v1 = flip ? 2 : 1, v2 = 3 - v1;
-      Candidate* c = &cand[num_cand];
-      RasterTriangle* rt = &c->tri;
-      rt->x[0] = sx[0]; rt->y[0] = sy[0]; rt->z[0] = sz[0];
-      rt->x[1] = sx[v1]; rt->y[1] = sy[v1]; rt->z[1] = sz[v1];
-      rt->x[2] = sx[v2]; rt->y[2] = sy[v2]; rt->z[2] = sz[v2];
-      rt->area2 = area_abs;
-      c->index = i;
-      c->v1 = v1;
-      int32_t xmin, xmax, ymin, ymax;
-      const int has_pixel = raster_bbox(rt->x, rt->y, width, height, &c->i0, &c->i1, &c->j0, &c->j1,
-                                        &xmin, &xmax, &ymin, &ymax);
-      const int off = (xmax < 0) | (xmin > screen_x) | (ymax < 0) | (ymin > screen_y);
-      const int beyond = (!has_pixel) & off;
-      n_rejected += keep & beyond;
-      n_no_pixel += keep & (!has_pixel) & !beyond;
-      num_cand += keep & has_pixel;
-    }
-
-    /* a small box: which centres are really covered, before any lighting */
-    int num_covering = 0;
-    for (int k = 0; k < num_cand; k++) {
-      Candidate* c = &cand[k];
-      const int nx = c->i1 - c->i0 + 1, ny = c->j1 - c->j0 + 1;
-      c->small = (nx <= RASTER_SMALL) & (ny <= RASTER_SMALL);
-      int covers = 1;
-      if (c->small) {
-        raster_edges(&c->tri, c->i0, c->j0, &c->edges);
-        c->mask = raster_cover_small(&c->edges, nx, ny);
-        covers = c->mask != 0u;
-      }
-      covering[num_covering] = k;
-      num_covering += covers;
-    }
-    n_no_pixel += num_cand - num_covering;
-    n_lit += num_covering;
-
-    /* 3: lighting, only for triangles that will produce fragments; 6-7: scan conversion */
-    for (int q = 0; q < num_covering; q++) {
-      Candidate* c = &cand[covering[q]];
-      const Triangle* tri = &block[c->index];
-      float normal[3];
-      face_normal(tri, normal);
-      light_triangle(setup, normal, tri->v[0], tri->v[c->v1], tri->v[3 - c->v1], tri->rgb, c->tri.rgb);
-      if (geometry_only) continue;
-      n_rasterised++;
-      if (c->small)
-        raster_small(&c->tri, &c->edges, c->mask, c->i0, c->j0, zbuf, sink, with_sink, &n_fragments,
-                     &n_written, &n_emitted);
-      else
-        raster_scan(&c->tri, c->i0, c->i1, c->j0, c->j1, zbuf, sink, with_sink, &n_fragments,
-                    &n_written, &n_emitted);
-    }
-    if (area_fixed > ((int64_t)1 << 62)) { /* area2 < 2^46 (raster.h), so a block adds < 2^53 */
-      s.area_sum += (double)area_fixed / (double)SUBPIXEL_AREA2;
-      area_fixed = 0;
+    const int block_n = count - base < RENDER_BLOCK ? (int)(count - base) : RENDER_BLOCK;
+    const int num_front = cull_block(&lf, block, block_n, front);
+    n.culled += block_n - num_front;
+    const int num_cand =
+        snap_block(setup, &map, &lf, block, front, num_front, zbuf, with_sink ? sink : 0, &s, &n, cand);
+    const int num_covering = cover_block(cand, num_cand, covering);
+    n.no_pixel += num_cand - num_covering;
+    n.lit += num_covering;
+    light_and_scan_block(setup, &lf, block, cand, covering, num_covering, zbuf, sink, with_sink, &n);
+    if (n.area_fixed > ((int64_t)1 << 62)) { /* area2 < 2^46 (raster.h), so a block adds < 2^53 */
+      s.area_sum += (double)n.area_fixed / (double)SUBPIXEL_AREA2;
+      n.area_fixed = 0;
     }
   }
-  s.triangles_in = count;
-  s.culled += n_culled;
-  s.rejected += n_rejected;
-  s.subpixel += n_subpixel;
-  s.subpixel_discarded += n_subpixel_discarded;
-  s.no_pixel += n_no_pixel;
-  s.rasterised += n_rasterised;
-  s.fragments += n_fragments;
-  s.fragments_written += n_written;
-  s.fragments_emitted += n_emitted;
-  s.lit += n_lit;
-  s.area_sum += (double)area_fixed / (double)SUBPIXEL_AREA2;
-  s.area_count += area_count;
-  s.trivially_accepted = s.triangles_in - s.culled - s.rejected - s.clipped;
+  add_counts(&n, count, &s);
   render_stats_add(stats, &s);
 }
 
