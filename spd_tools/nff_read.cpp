@@ -258,6 +258,41 @@ static int parse_polygon(NffParser* p, Scene* s, NffState* st, int with_normals)
   return 0;
 }
 
+/* The file's 's' and 'c' entities, counted on the text before it is parsed (comments skipped). */
+static void count_primitives(const char* text, int64_t* spheres, int64_t* cones) {
+  *spheres = *cones = 0;
+  const char* q = text;
+  while (*q) {
+    if (*q == '#') {
+      while (*q && *q != '\n') q++;
+      continue;
+    }
+    if (is_space(*q)) {
+      q++;
+      continue;
+    }
+    const char* start = q;
+    while (*q && !is_space(*q) && *q != '#') q++;
+    if (q - start == 1 && (*start == 's' || *start == 'c')) ++*(*start == 's' ? spheres : cones);
+  }
+}
+
+/* Before anything is tessellated: the triangles the spheres and cones become must fit the
+ * machine (spd_triangle_budget), else the file is refused with the numbers. 0, or -1. */
+static int check_budget(NffParser* p, const NffState* st) {
+  if (st->o->triangles_only) return 0; /* spheres and cones are skipped */
+  int64_t spheres, cones;
+  count_primitives(p->pos, &spheres, &cones);
+  const int64_t triangles = spheres * tess_sphere_count(st->sphere_res) + cones * tess_cone_count(st->cone_res);
+  const int64_t budget = spd_triangle_budget();
+  if (triangles <= budget) return 0;
+  return spd_fail(p->err, p->errlen,
+                  "%s: %lld spheres and %lld cones tessellate to %lld triangles (%.1f GiB), more than this machine"
+                  " holds for a scene: at most %lld triangles, a quarter of its memory",
+                  p->path, (long long)spheres, (long long)cones, (long long)triangles,
+                  (double)triangles * sizeof(Triangle) / (1 << 30), (long long)budget);
+}
+
 static int parse(NffParser* p, Scene* s, const NffReadOptions* o) {
   NffState st;
   st.o = o;
@@ -274,7 +309,7 @@ static int parse(NffParser* p, Scene* s, const NffReadOptions* o) {
   st.poly = NULL;
   st.poly_cap = 0;
   if (!st.tess) return spd_fail(p->err, p->errlen, "%s: out of memory", p->path);
-  int rc = 0;
+  int rc = check_budget(p, &st);
   for (char* t; rc == 0 && (t = next_token(p)) != NULL;) {
     int line = p->token_line; /* the entity's, for the messages about it as a whole */
     if (!strcmp(t, "v"))

@@ -3,23 +3,7 @@
 
 #include <string.h>
 
-/* Bytes of the UTF-8 sequence at s, or 0 when it is not a valid one. */
-static int utf8_length(const unsigned char* s) {
-  int n;
-  unsigned int cp;
-  if (s[0] < 0x80) return 1;
-  if (s[0] >= 0xC2 && s[0] <= 0xDF) n = 2, cp = s[0] & 0x1F;
-  else if (s[0] >= 0xE0 && s[0] <= 0xEF) n = 3, cp = s[0] & 0x0F;
-  else if (s[0] >= 0xF0 && s[0] <= 0xF4) n = 4, cp = s[0] & 0x07;
-  else return 0;
-  for (int k = 1; k < n; k++) {
-    if ((s[k] & 0xC0) != 0x80) return 0;
-    cp = (cp << 6) | (s[k] & 0x3F);
-  }
-  if ((n == 3 && (cp < 0x800 || (cp >= 0xD800 && cp <= 0xDFFF))) || (n == 4 && (cp < 0x10000 || cp > 0x10FFFF)))
-    return 0; /* overlong, a surrogate, or beyond Unicode */
-  return n;
-}
+#include "spd_util.h"
 
 char* json_escape(const char* text, char* out, size_t outlen) {
   size_t at = 0;
@@ -28,7 +12,7 @@ char* json_escape(const char* text, char* out, size_t outlen) {
   while (*s) {
     char piece[8];
     size_t len;
-    int n = utf8_length(s);
+    int n = spd_utf8_length(s);
     if (*s == '"' || *s == '\\') {
       piece[0] = '\\';
       piece[1] = (char)*s;

@@ -16,13 +16,17 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "nx.h"
 #include "options.h"
 #include "image_io.h"
 #include "render.h"
+#include "safe_output.h"
 #include "scene_load.h"
+#include "spd_generators.h"
+#include "spd_util.h"
 #include "sortlast.h"
 #include "view_json.h"
 #if DELTA_CONFIGURABLE_RENDERER
@@ -46,6 +50,29 @@ static int refuse_options(const char* err) {
     gsync();
   }
   return 2;
+}
+
+/* Whether any launcher started this process (mpirun, mpiexec, srun, smpirun...): without one it
+ * is one node, and MPI is never started for it (a singleton MPI start is a server of its own, and
+ * where it fails, out of address space say, it prints its own pages and no word of ours). */
+static int under_a_launcher(void) {
+#if DELTA_RENDER_SMPI
+  return 1;
+#else
+  const char* names[] = {"OMPI_COMM_WORLD_SIZE", "PMIX_RANK", "PMI_RANK", "PMI_SIZE", "SLURM_PROCID", "MPI_LOCALNRANKS"};
+  for (int k = 0; k < 6; k++)
+    if (getenv(names[k])) return 1;
+  return 0;
+#endif
+}
+
+/* The one-node loop's clock: NX's dclock under a launcher (the simulated Delta's clock under
+ * SMPI), else the same monotonic clock without starting MPI for it. */
+static double now_seconds(void) {
+  if (under_a_launcher()) return dclock();
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return (double)ts.tv_sec + 1e-9 * (double)ts.tv_nsec;
 }
 
 static int launched_on_many_nodes(void) {
@@ -111,22 +138,12 @@ static int run_sortlast(const RenderOptions* opts, const SortlastOptions* so) {
 
 /* The directory an output file goes to must exist and be writable: checked before any rendering
  * (and before NX starts), so that a typo costs no frames. 0, or -1 with a message. */
-static int check_output_dir(const char* option, const char* path, char* err, size_t errlen) {
-  char dir[OPTIONS_PATH_LEN];
-  snprintf(dir, sizeof dir, "%s", path);
-  char* slash = strrchr(dir, '/');
-  if (!slash)
-    strcpy(dir, ".");
-  else if (slash == dir)
-    dir[1] = '\0';
-  else
-    *slash = '\0';
-  if (access(dir, W_OK | X_OK) != 0) {
-    snprintf(err, errlen, "%s %s: cannot create a temporary file beside it: directory '%s': %s", option, path, dir,
-             strerror(errno));
-    return -1;
-  }
-  return 0;
+/* An output path writable as safe_output_open will write it (spd_tools/safe_output.h). */
+static int check_output(const char* option, const char* path, char* err, size_t errlen) {
+  char why[1024];
+  if (safe_output_probe(path, why, sizeof why) == 0) return 0;
+  snprintf(err, errlen, "%s: %s", option, why);
+  return -1;
 }
 
 /* Table 3's statistics: avg-size is the pixels drawn per triangle reaching scan conversion,
@@ -175,8 +192,12 @@ static int check_input(const RenderOptions* opts, Scene* scene, int first, int l
       return 2;
     }
   }
-  if ((opts->png_pattern[0] && check_output_dir("--png", png_name, err, sizeof err) != 0) ||
-      (opts->view_json[0] && check_output_dir("--view-json", opts->view_json, err, sizeof err) != 0)) {
+  char last_name[OPTIONS_PATH_LEN]; /* the last frame's: the most digits, the longest name */
+  if (opts->png_pattern[0])
+    options_png_name(opts->png_pattern, last, last_name, sizeof last_name, &png_numbered, err, sizeof err);
+  if ((opts->png_pattern[0] && (check_output("--png", png_name, err, sizeof err) != 0 ||
+                                check_output("--png", last_name, err, sizeof err) != 0)) ||
+      (opts->view_json[0] && check_output("--view-json", opts->view_json, err, sizeof err) != 0)) {
     fprintf(stderr, "delta_render: %s\n", err);
     scene_free(scene);
     return 1;
@@ -185,7 +206,9 @@ static int check_input(const RenderOptions* opts, Scene* scene, int first, int l
   FrameSetup setup;
   for (int f = first; f <= last; f++)
     if (frame_setup(scene, f, opts->frames, &opts->settings, &setup, err, sizeof err) != 0) {
-      fprintf(stderr, "delta_render: %s\n", err);
+      /* the file's name first: the scene's own name is only its base name */
+      const int generated = spd_is_scene(opts->scene);
+      fprintf(stderr, "delta_render: %s%s%s\n", generated ? "" : opts->scene, generated ? "" : ": ", err);
       scene_free(scene);
       return 1;
     }
@@ -194,7 +217,9 @@ static int check_input(const RenderOptions* opts, Scene* scene, int first, int l
 
 static void print_header(const RenderOptions* opts, const Scene* scene, int first, int last) {
   const RenderSettings* settings = &opts->settings;
-  printf("scene %s: %lld triangles, %d x %d, frames %d..%d of %d, subpixel %s, culling %s\n", scene->name,
+  char name[3 * SCENE_NAME_LEN];
+  printf("scene %s: %lld triangles, %d x %d, frames %d..%d of %d, subpixel %s, culling %s\n",
+         spd_printable(scene->name, name, sizeof name),
          (long long)scene->num_triangles, settings->width, settings->height, first, last, opts->frames,
          settings->subpixel_mode == SUBPIXEL_DISCARD ? "discard" : "keep",
          settings->cull_backfaces ? "on" : "off");
@@ -232,9 +257,9 @@ static int render_frames(const RenderOptions* opts, const Scene* scene, int firs
     zbuf_clear(zbuf);
     RenderStats stats;
     render_stats_clear(&stats);
-    double t0 = dclock();
+    double t0 = now_seconds();
     render_triangles(&setup, scene->tris, (long)scene->num_triangles, zbuf, NULL, &stats);
-    double t1 = dclock();
+    double t1 = now_seconds();
     tot->render_total += t1 - t0;
     double size = render_stats_avg_triangle_pixels(&stats);
     double dc = render_stats_depth_complexity(&stats, setup.width, setup.height);
@@ -319,7 +344,7 @@ int main(int argc, char** argv) {
   if (status != 0) return status;
   /* NX (and so MPI) starts only now, once the input has been checked: bad input is reported
    * without an MPI job around it */
-  if (numnodes() > 1) {
+  if (under_a_launcher() && numnodes() > 1) {
     /* a launcher that launched_on_many_nodes does not know: every node has read the scene once;
      * the N-node renderer reads it on node 0 again */
     scene_free(&scene);

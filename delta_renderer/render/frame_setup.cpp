@@ -30,6 +30,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "render.h"
+#include "spd_util.h"
 
 /* (s_start, s_end) per SPD scene, from the depth complexity of Table 3 (docs/RENDERER.md):
  * frame 1 at the table's lower value; the last frame at its upper value, or where the depth
@@ -300,8 +301,46 @@ static void fill_setup(const Scene* scene, int frame, int num_frames, const Rend
   setup->far_double = fv->far_z;
 }
 
-int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSettings* settings,
-                FrameSetup* setup, char* err, size_t errlen) {
+/* The vertex that reaches the bounding box's largest magnitude, for the message below: "triangle
+ * T, vertex V, at (x, y, z)"; on N nodes it may lie in another node's share. */
+static void name_largest_vertex(const Scene* scene, const float lo[3], const float hi[3], char* out, size_t outlen) {
+  float reach = 0;
+  for (int c = 0; c < 3; c++) reach = fmaxf(reach, fmaxf(fabsf(lo[c]), fabsf(hi[c])));
+  for (int64_t t = 0; t < scene->num_triangles; t++)
+    for (int v = 0; v < 3; v++)
+      for (int c = 0; c < 3; c++)
+        if (fabsf(scene->tris[t].v[v][c]) == reach) {
+          const float* p = scene->tris[t].v[v];
+          snprintf(out, outlen, "triangle %lld, vertex %d, at (%g, %g, %g)", (long long)t + 1, v + 1, (double)p[0],
+                   (double)p[1], (double)p[2]);
+          return;
+        }
+  snprintf(out, outlen, "a vertex with a coordinate of magnitude %g (in another node's share)", (double)reach);
+}
+
+/* The view, computed in double, must fit the float pipeline: a scene of coordinates near the
+ * float range (one vertex at 1e38) frames a box whose projection overflows, and a silent blank
+ * picture (and -inf in --view-json) would follow. Refused with the vertex that reaches furthest
+ * (on N nodes, each node knows only its share: the box is named). 0, or -1 with a message. */
+static int check_float_view(const Scene* scene, const float lo[3], const float hi[3], const FrameSetup* setup,
+                            char* err, size_t errlen) {
+  int ok = isfinite(setup->near_z) && isfinite(setup->far_z) && finite3(setup->eye_world) && setup->near_z > 0.0f;
+  for (int k = 0; k < 16; k++)
+    ok = ok && isfinite(setup->modelview[k]) && isfinite(setup->projection[k]) && isfinite(setup->mvp[k]);
+  for (int l = 0; l < setup->num_lights; l++) ok = ok && finite3(setup->light_eye[l]);
+  if (ok) return 0;
+  char where[160];
+  name_largest_vertex(scene, lo, hi, where, sizeof where);
+  snprintf(err, errlen,
+           "scene '%s': frame %d's view does not fit in float (the bounding box (%g, %g, %g) to (%g, %g, %g)"
+           " reaches too near the float range); the furthest point: %s",
+           scene->name, setup->frame, (double)lo[0], (double)lo[1], (double)lo[2], (double)hi[0], (double)hi[1],
+           (double)hi[2], where);
+  return -1;
+}
+
+static int setup_frame(const Scene* scene, int frame, int num_frames, const RenderSettings* settings,
+                       FrameSetup* setup, char* err, size_t errlen) {
   memset(setup, 0, sizeof *setup);
   /* every check before any output, in the order their messages take precedence */
   float zoom_start, zoom_end, lo[3], hi[3];
@@ -316,5 +355,14 @@ int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSetti
   const double eye_distance = zoom_in(&scene->view, &g, lo, hi, frame, num_frames, zoom_start, zoom_end, &fv);
   fit_near_far(&scene->view, settings, lo, hi, eye_distance, &fv);
   fill_setup(scene, frame, num_frames, settings, num_lights, &fv, setup);
-  return 0;
+  return check_float_view(scene, lo, hi, setup, err, errlen);
+}
+
+int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSettings* settings,
+                FrameSetup* setup, char* err, size_t errlen) {
+  if (setup_frame(scene, frame, num_frames, settings, setup, err, errlen) == 0) return 0;
+  char raw[1024]; /* the messages quote the scene's name, which comes from its file */
+  snprintf(raw, sizeof raw, "%s", err);
+  spd_printable(raw, err, errlen);
+  return -1;
 }

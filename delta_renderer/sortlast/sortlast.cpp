@@ -22,6 +22,8 @@
 #include "logical_mesh.h"
 #include "nx.h"
 #include "scene_load.h"
+#include "spd_generators.h"
+#include "spd_util.h"
 
 struct DpfsRenderUser {
   const FrameSetup* setup;
@@ -180,7 +182,9 @@ static int run_distribute(SortlastRun* r) {
   r->settings.have_bounds = 1;
   for (int f = r->first; f <= r->last; f++)
     if (frame_setup(&r->local, f, ropts->frames, &r->settings, &r->setup, r->err, sizeof r->err) != 0) {
-      if (r->me == 0) fprintf(stderr, "%s: %s\n", r->program, r->err);
+      const int generated = spd_is_scene(ropts->scene); /* else the file's name first */
+      if (r->me == 0)
+        fprintf(stderr, "%s: %s%s%s\n", r->program, generated ? "" : ropts->scene, generated ? "" : ": ", r->err);
       return 1;
     }
   return 0;
@@ -508,10 +512,11 @@ int sortlast_run(const RenderOptions* ropts, const SortlastOptions* so, const ch
   if (status == 0) status = run_allocate(r);
   if (status == 0) {
     const int me = r->me;
+    char name[3 * SCENE_NAME_LEN];
     if (me == 0)
       printf("sort-last: scene %s, %lld triangles on %d nodes (mesh %ld x %ld), scheme %s, distribution %s"
              " (%.3f s), %d x %d, frames %d..%d of %d\n",
-             r->local.name, (long long)r->dstats.total_triangles, r->nodes, r->mesh.rows, r->mesh.columns,
+             spd_printable(r->local.name, name, sizeof name), (long long)r->dstats.total_triangles, r->nodes, r->mesh.rows, r->mesh.columns,
              compose_scheme_name(so->scheme), distribute_mode_name(so->distribute), r->dstats.seconds,
              r->settings.width, r->settings.height, r->first, r->last, ropts->frames);
     run_install_cost_model(r);
