@@ -351,7 +351,8 @@ void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels
   for (int64_t t = 0; t < pixels; t++) acc[t] = pixel_min(acc[t], subimage[t]);
 }
 
-int64_t compose_keys_from_depth_rgba(const float* depth, const uint8_t* rgba, int64_t pixels, pixel_t* out) {
+PIXEL_SCREEN_LOOP int64_t compose_keys_from_depth_rgba(const float* depth, const uint8_t* rgba, int64_t pixels,
+                                                       pixel_t* out) {
   /* one branch-free pass (it vectorises); a bad depth is found afterwards, if any was seen */
   uint32_t bad = 0;
   for (int64_t t = 0; t < pixels; t++) {

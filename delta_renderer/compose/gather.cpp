@@ -31,12 +31,31 @@ void gather_free(GatherContext* g) {
   memset(g, 0, sizeof *g);
 }
 
+/* n keys as 3-byte colours (pixel_to_rgb8 of each): four pixels to three 32-bit stores, so the
+ * loop vectorises where the processor allows (a clone per instruction set, chosen at load). */
+PIXEL_SCREEN_LOOP static void resolve_rgb8(const pixel_t* keys, int64_t n, const uint8_t bg[3], uint8_t* out) {
+  const uint32_t b = (uint32_t)bg[0] | (uint32_t)bg[1] << 8 | (uint32_t)bg[2] << 16;
+  int64_t i = 0;
+  for (; i + 4 <= n; i += 4) {
+    uint32_t v[4];
+    for (int j = 0; j < 4; j++) v[j] = (keys[i + j] == PIXEL_EMPTY ? b : (uint32_t)keys[i + j]) & 0xFFFFFFu;
+    const uint32_t w0 = v[0] | v[1] << 24, w1 = v[1] >> 8 | v[2] << 16, w2 = v[2] >> 16 | v[3] << 8;
+    memcpy(out + RGB_BYTES * i, &w0, 4);
+    memcpy(out + RGB_BYTES * i + 4, &w1, 4);
+    memcpy(out + RGB_BYTES * i + 8, &w2, 4);
+  }
+  for (; i < n; i++) pixel_to_rgb8(keys[i], bg, out + RGB_BYTES * i);
+}
+
 /* The colours of the pixels of runs, packed in run order; returns the pixels. */
 static int64_t pack_colours(const pixel_t* zbuf, const PixelRun* runs, int32_t count, const uint8_t bg[3],
                             uint8_t* out) {
   int64_t n = 0;
-  for (int32_t k = 0; k < count; k++)
-    for (int32_t t = runs[k].begin; t < runs[k].end; t++, n++) pixel_to_rgb8(zbuf[t], bg, out + RGB_BYTES * n);
+  for (int32_t k = 0; k < count; k++) {
+    const int64_t len = runs[k].end - runs[k].begin;
+    resolve_rgb8(zbuf + runs[k].begin, len, bg, out + RGB_BYTES * n);
+    n += len;
+  }
   return n;
 }
 
@@ -78,8 +97,7 @@ const uint8_t* gather_to_node0(GatherContext* g, const RegionMap* map, int my_no
   const RunSet* own = &map->node_sets[my_node];
   if (map->layout == REGION_DISPLAY) { /* node 0 holds the picture already: nothing travels */
     if (my_node != 0) return NULL;
-    for (int64_t t = 0; t < (int64_t)map->width * map->height; t++)
-      pixel_to_rgb8(zbuf[t], background, g->image + RGB_BYTES * t);
+    resolve_rgb8(zbuf, (int64_t)map->width * map->height, background, g->image);
     return g->image;
   }
   if (j != 0) {
@@ -90,7 +108,7 @@ const uint8_t* gather_to_node0(GatherContext* g, const RegionMap* map, int my_no
   /* column 0: its own part, then its row's, into the picture */
   const PixelRun* runs = region_node_runs(map, my_node);
   for (int32_t k = 0; k < own->count; k++)
-    for (int32_t t = runs[k].begin; t < runs[k].end; t++) pixel_to_rgb8(zbuf[t], background, g->image + RGB_BYTES * t);
+    resolve_rgb8(zbuf + runs[k].begin, runs[k].end - runs[k].begin, background, g->image + RGB_BYTES * runs[k].begin);
   for (int jj = 1; jj < c; jj++) {
     const int node = i * c + jj;
     receive_part(g, MSG_GATHER_X + jj, &map->node_sets[node], region_node_runs(map, node), node);

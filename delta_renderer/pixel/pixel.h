@@ -16,6 +16,15 @@
 #include <stdint.h>
 #include <string.h>
 
+/* The per-pixel loops over a whole screen: a clone for AVX2 beside the baseline, chosen when the
+ * program loads (GCC's target_clones), so one binary runs everywhere and vectorises where it can.
+ * The results are the same bits either way: integer work and IEEE comparisons only. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && !defined(__SANITIZE_ADDRESS__)
+#define PIXEL_SCREEN_LOOP __attribute__((target_clones("avx2", "default")))
+#else
+#define PIXEL_SCREEN_LOOP
+#endif
+
 typedef uint64_t pixel_t;
 
 #define PIXEL_EMPTY ((pixel_t)~(uint64_t)0)
