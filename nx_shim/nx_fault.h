@@ -8,8 +8,10 @@
  *   kill-in-wait:NODE[:K]    NODE raises SIGKILL inside its K-th blocking wait
  * TYPES is LO-HI or one type; K defaults to 1. Sends are csend and isend (and their underscore
  * forms); blocking waits are crecv, crecvx, msgwait, gsync and the global operations.
- * The functions live in this header and the state in nx_core.cpp, so every build of the shim
- * (CMake's and Makefile.legacy's) gets it without a new source file. */
+ * The functions live in this header, so every build of the shim (CMake's and Makefile.legacy's)
+ * gets them without a new source file; they use only what nx_internal.h and nx_engine.h declare
+ * (the state, struct NxFault, is declared in nx_internal.h and defined with the rest of the
+ * shim's state in nx_core.cpp), so nothing here depends on nx_core.cpp itself. */
 #ifndef NX_SHIM_NX_FAULT_H
 #define NX_SHIM_NX_FAULT_H
 
@@ -18,20 +20,10 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "nx_engine.h"
+#include "nx_engine.h"   /* nx_do_csend */
+#include "nx_internal.h" /* nx_fatal, nx_me, nx_nodes, nx_fault */
 
 enum { NX_FAULT_KILL = 1, NX_FAULT_TRUNCATE, NX_FAULT_STRAY, NX_FAULT_KILL_IN_WAIT };
-
-/* One node's fault; defined in nx_core.cpp (a plain global, so SMPI's privatisation keeps it
- * per node: C++ inline variables would be one GNU-unique copy for all simulated nodes). */
-struct NxFault {
-  int armed; /* 1 while the fault waits to fire on this node */
-  int mode;
-  long type_lo, type_hi, k;
-  long seen; /* matching sends (or blocking waits) so far */
-  char spec[128];
-};
-extern NxFault nx_fault;
 
 static const char* const nx_fault_usage =
     "expected kill:NODE:LO-HI[:K], truncate:NODE:LO-HI[:K], stray:NODE:LO-HI[:K] or "

@@ -17,6 +17,18 @@ extern int nx_started;
 extern MPI_Comm nx_comm;
 extern long nx_me, nx_nodes;
 
+/* One node's NX_FAULT (nx_fault.h reads and fires it); defined in nx_core.cpp with the rest of
+ * the shim's state (a plain global, so SMPI's privatisation keeps it per node: C++ inline
+ * variables would be one GNU-unique copy for all simulated nodes). */
+struct NxFault {
+  int armed; /* 1 while the fault waits to fire on this node */
+  int mode;
+  long type_lo, type_hi, k;
+  long seen; /* matching sends (or blocking waits) so far */
+  char spec[128];
+};
+extern NxFault nx_fault;
+
 void nx_start(int* argc, char*** argv);
 #define NX_ENSURE_STARTED()                  \
   do {                                       \
