@@ -5,7 +5,8 @@
  * bytes, all arguments long, as NX had them. See docs/NX.md for the full contract.
  *
  * Choices where NX left things undefined (each is tested in tests/nx/):
- *  - Types: ordinary 0..1,073,741,823; force types FORCE_TYPE(t) = 2^30 + t up to 1,999,999,999.
+ *  - Types: ordinary 0..1,073,741,823; force types FORCE_TYPE + t = 2^30 + t up to 1,999,999,999
+ *    (FORCE_TYPE is the iPSC headers' object-like constant, 1073741824, as period code writes it).
  *    typesel -1 matches any ordinary type, never a force type. Any type works whatever
  *    MPI_TAG_UB is (types above the tag bound travel with a small header).
  *  - Order: messages from one node to another are matched in the order sent.
@@ -37,7 +38,8 @@ extern "C" {
 
 #define NX_FORCE_TYPE_BASE 1073741824L /* 2^30 */
 #define NX_MAX_TYPE 1999999999L
-#define FORCE_TYPE(t) (NX_FORCE_TYPE_BASE + (long)(t))
+/* object-like, as in the iPSC headers: period code writes FORCE_TYPE + mynode() */
+#define FORCE_TYPE 1073741824L
 #define NX_MAX_MSGIDS 4096
 
 /* errno values set by the underscore forms (numbered clear of the system's). */
@@ -117,6 +119,13 @@ long _msgignore(long mid);
 long _cprobe(long typesel);
 long _iprobe(long typesel);
 long _gsync(void);
+
+/* processes: one per node here, so ending any process ends the job (docs/NX.md, "Processes").
+ * killproc and killcube print "nx: node N: killproc(node, ptype): ..." and end the job with
+ * status 1; led (the Delta's front-panel light) is accepted and does nothing. */
+void killproc(long node, long ptype);
+void killcube(long node, long ptype);
+void led(long state);
 
 /* extension: let MPI see the arguments first (optional; without it MPI starts on first use) */
 void nx_init(int* argc, char*** argv);

@@ -319,4 +319,20 @@ void flick(void) {
   nx_do_flick();
 }
 
+/* The Delta's killproc ended the process of type ptype on a node (-1: every node, every
+ * ptype); killcube ended the processes of the whole cube. Here a node is one process and the
+ * job cannot go on without any of them, so both end the job, naming the caller and what it
+ * asked for, with status 1 (nx_fatal: no other node is left waiting). */
+void killproc(long node, long ptype) {
+  NX_ENSURE_STARTED();
+  nx_fatal("killproc(%ld, %ld): %s; a process here is a whole node, so the job ends", node,
+           ptype, node == -1 ? "every node's process ended" : "that node's process ended");
+}
+void killcube(long node, long ptype) {
+  NX_ENSURE_STARTED();
+  nx_fatal("killcube(%ld, %ld): the job ends", node, ptype);
+}
+/* The Delta's node light: nothing to show here; any value is accepted. */
+void led(long) {}
+
 } /* extern "C" */

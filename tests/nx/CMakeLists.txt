@@ -1,7 +1,7 @@
 # tests/nx: the NX shim under mpirun (1 to 4 ranks) and under smpirun on the simulated Delta
 # (16 and 512 nodes). The programs are built in both builds (the SMPI build adds this folder
 # from nx_shim/); the tests are registered by the default build only.
-foreach(prog nx_smoke nx_conformance nx_globals nx_bad_use nx_fault)
+foreach(prog nx_smoke nx_conformance nx_globals nx_bad_use nx_fault nx_period)
   add_executable(${prog}${DELTA_SUFFIX} ${prog}.c)
   target_link_libraries(${prog}${DELTA_SUFFIX} nx)
 endforeach()
@@ -113,6 +113,16 @@ set_tests_properties(nx.fault.stray PROPERTIES PASS_REGULAR_EXPRESSION
 delta_add_mpi_test(NAME nx.fault.unset NP 2 TIMEOUT 30 COMMAND ${fault})
 set_tests_properties(nx.fault.unset PROPERTIES PASS_REGULAR_EXPRESSION
   "node 0 got: 100/16 200/16 100/24 200/16 100/32[\r\n]")
+# ---- period code (tests/nx/nx_period.c): FORCE_TYPE + mynode() as the iPSC headers had it, led,
+# and killproc/killcube ending the job with the caller's message
+delta_add_mpi_test(NAME nx.period.force_type NP 3 TIMEOUT 60 COMMAND $<TARGET_FILE:nx_period>)
+set_tests_properties(nx.period.force_type PROPERTIES
+                     PASS_REGULAR_EXPRESSION "nx_period: 3 nodes, FORCE_TYPE \\+ mynode\\(\\): 0 wrong")
+nx_expect_failure(nx.period.killproc 3 30
+  "nx: node 1: killproc\\(0, 0\\): that node's process ended; a process here is a whole node, so the job ends"
+  $<TARGET_FILE:nx_period> killproc)
+nx_expect_failure(nx.period.killcube 3 30 "nx: node 2: killcube\\(-1, -1\\): the job ends"
+  $<TARGET_FILE:nx_period> killcube)
 add_test(NAME nx.mesh.good COMMAND ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS} -np 4 ${bad} mesh --mesh 1x4)
 set_tests_properties(nx.mesh.good PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "mesh 1x4" PROCESSORS 2)
 
@@ -186,6 +196,14 @@ if(DELTA_HAVE_SMPI)
                    --frames 2 --res 128 --quiet)
   set_tests_properties(nx.smpi.activity_preload PROPERTIES TIMEOUT 120 LABELS "smpi" PASS_REGULAR_EXPRESSION
     "smpi_activity_preload: on \\(SimGrid 3.32\\); [1-9][0-9]* activities taken out of their actor's list after a test, 0 lists left alone")
+  # period code on the simulated Delta (exit(1) there ends the whole simulation)
+  add_test(NAME nx.smpi.period.force_type COMMAND ${DELTA_SMPIRUN_DELTA} -np 4 ${smpi_bin}/nx_period_smpi)
+  set_tests_properties(nx.smpi.period.force_type PROPERTIES TIMEOUT 60 LABELS "smpi"
+                       PASS_REGULAR_EXPRESSION "nx_period: 4 nodes, FORCE_TYPE \\+ mynode\\(\\): 0 wrong")
+  add_test(NAME nx.smpi.period.killproc
+           COMMAND ${NX_EXPECT_FAILURE} "nx: node 1: killproc\\(0, 0\\): that node's process ended"
+                   ${DELTA_SMPIRUN_DELTA} -np 4 ${smpi_bin}/nx_period_smpi killproc)
+  set_tests_properties(nx.smpi.period.killproc PROPERTIES TIMEOUT 60 LABELS "smpi;bad_use")
   # NX_FAULT in the SMPI build (a SIGKILL there ends the whole simulation)
   set(sfault ${smpi_bin}/nx_fault_smpi)
   add_test(NAME nx.smpi.fault.kill

@@ -150,7 +150,7 @@ static void check_order(void) {
 }
 
 static void check_force_types(void) {
-  long f = FORCE_TYPE(5), big_force = NX_MAX_TYPE;
+  long f = FORCE_TYPE + 5, big_force = NX_MAX_TYPE;
   long a = 1, b = 2, c = 3, got = 0;
   csend(f, &a, sizeof a, right(1), 0);         /* force first... */
   csend(big_force, &c, sizeof c, right(1), 0); /* ...the largest type... */
@@ -158,7 +158,7 @@ static void check_force_types(void) {
   crecv(-1, &got, sizeof got);
   CHECK(got == 2 && infotype() == 5, "typesel -1 took type %ld (value %ld)", infotype(), got);
   check_nothing_pending("force types"); /* -1 never sees a force type */
-  CHECK(iprobe(f) == 1 && infotype() == f, "iprobe(FORCE_TYPE(5)) missed it");
+  CHECK(iprobe(f) == 1 && infotype() == f, "iprobe(FORCE_TYPE + 5) missed it");
   crecv(f, &got, sizeof got);
   CHECK(got == 1 && infotype() == f && infonode() == left(1), "force type got %ld", got);
   crecv(big_force, &got, sizeof got);
