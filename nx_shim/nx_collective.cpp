@@ -1,7 +1,13 @@
 /* nx_collective.cpp: NX global operations (gsync, g{i,s,d}{sum,prod,high,low}, gior, giand,
- * gcolx) on MPI's non-blocking collectives, waited for while serving incoming messages and
- * handlers, so a node in a collective never blocks a node still sending to it (SMPI, with
- * nothing to serve, uses the blocking ones: see nx_can_block).
+ * gcolx). Every node of a job uses the same form of MPI collective, whatever handlers it has
+ * posted: MPI matches a blocking collective only with a blocking one (SMPI reports the mix as a
+ * deadlock), and NX handlers do not change what a collective is.
+ *  - real MPI: the non-blocking collectives, waited for while serving incoming messages and
+ *    handlers (nx_wait_collective), so a node in a collective never blocks a node still sending
+ *    to it;
+ *  - SMPI: the blocking ones (better algorithms than SMPI's non-blocking ones, and the simulated
+ *    times the project's figures rest on); sends are detached there, so no sender waits on a
+ *    node inside one, and handlers whose messages came meanwhile run as it returns.
  * work[] is never touched: MPI reduces in place. */
 #include <stdlib.h>
 
@@ -15,13 +21,15 @@ static void reduce_in_place(void* x, long n, MPI_Datatype type, MPI_Op op, const
   if (n == 0)
     return;
   NX_FAULT_WAIT(name);
-  if (nx_can_block()) {
-    MPI_Allreduce(MPI_IN_PLACE, x, (int)n, type, op, nx_comm);
-    return;
-  }
+  nx_collective_begin(name);
+#ifdef NX_SMPI
+  MPI_Allreduce(MPI_IN_PLACE, x, (int)n, type, op, nx_comm);
+#else
   MPI_Request req;
   MPI_Iallreduce(MPI_IN_PLACE, x, (int)n, type, op, nx_comm, &req);
-  nx_wait_request(&req);
+  nx_wait_collective(&req);
+#endif
+  nx_collective_end();
 }
 
 extern "C" {
@@ -29,13 +37,15 @@ extern "C" {
 void gsync(void) {
   NX_ENSURE_STARTED();
   NX_FAULT_WAIT("gsync");
-  if (nx_can_block()) {
-    MPI_Barrier(nx_comm);
-    return;
-  }
+  nx_collective_begin("gsync");
+#ifdef NX_SMPI
+  MPI_Barrier(nx_comm);
+#else
   MPI_Request req;
   MPI_Ibarrier(nx_comm, &req);
-  nx_wait_request(&req);
+  nx_wait_collective(&req);
+#endif
+  nx_collective_end();
 }
 long _gsync(void) {
   gsync();
@@ -72,13 +82,15 @@ void gcolx(const void* x, const long xlens[], void* y) {
     displs[i] = (int)offset;
     offset += xlens[i];
   }
-  if (nx_can_block()) {
-    MPI_Allgatherv(x, counts[nx_me], MPI_BYTE, y, counts, displs, MPI_BYTE, nx_comm);
-  } else {
-    MPI_Request req;
-    MPI_Iallgatherv(x, counts[nx_me], MPI_BYTE, y, counts, displs, MPI_BYTE, nx_comm, &req);
-    nx_wait_request(&req);
-  }
+  nx_collective_begin("gcolx");
+#ifdef NX_SMPI
+  MPI_Allgatherv(x, counts[nx_me], MPI_BYTE, y, counts, displs, MPI_BYTE, nx_comm);
+#else
+  MPI_Request req;
+  MPI_Iallgatherv(x, counts[nx_me], MPI_BYTE, y, counts, displs, MPI_BYTE, nx_comm, &req);
+  nx_wait_collective(&req);
+#endif
+  nx_collective_end();
   free(counts);
 }
 

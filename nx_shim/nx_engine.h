@@ -26,10 +26,6 @@ long nx_do_probe(long typesel, long nodesel, long ptypesel, long info[], int blo
 long nx_do_masktrap(long state);
 void nx_do_flick(void);
 
-/* 1 when a collective may block in MPI without starving anything (no handler or background
- * receive to serve): SMPI's blocking collectives use better algorithms than its
- * non-blocking ones. Always 0 for a real MPI, where waiting nodes must drain senders. */
-int nx_can_block(void);
 
 /* shared by both engines (nx_core.cpp) */
 void nx_set_msginfo(long type, long length, long node);

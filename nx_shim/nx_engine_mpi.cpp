@@ -132,7 +132,7 @@ void nx_engine_finish(void) {
   g_finishing = 1;
   MPI_Request req;
   MPI_Ibarrier(nx_comm, &req);
-  nx_wait_request(&req);
+  nx_wait_collective(&req);
 }
 
 /* ---- matching ---- */
@@ -331,9 +331,10 @@ static void wait_step(int* polls) {
   idle_after_poll(polls, poll_once());
 }
 
-int nx_can_block(void) { return 0; }
+void nx_collective_begin(const char*) {}
+void nx_collective_end(void) {}
 
-void nx_wait_request(MPI_Request* req) {
+void nx_wait_collective(MPI_Request* req) {
   int polls = 0;
   for (;;) {
     run_deferred_handlers();

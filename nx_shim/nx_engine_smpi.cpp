@@ -223,9 +223,20 @@ static int wait_for(MPI_Request* req, MPI_Status* st) {
   }
 }
 
-int nx_can_block(void) { return g_handler_count == 0 && g_deferred_count == 0; }
+/* 1 when a receive may block in MPI without starving anything (no handler or background
+ * receive to serve): one MPI call instead of two. A node's own choice: no other node matches it. */
+static int can_block(void) { return g_handler_count == 0 && g_deferred_count == 0; }
 
-void nx_wait_request(MPI_Request* req) {
+void nx_collective_begin(const char*) {}
+
+void nx_collective_end(void) {
+  /* the collective blocked in MPI: handlers whose messages came meanwhile run now (nothing to
+   * do, and no MPI call, when none is posted: the simulated times stay as they were) */
+  poll_handlers();
+  run_deferred_handlers();
+}
+
+void nx_wait_collective(MPI_Request* req) {
   MPI_Status st;
   wait_for(req, &st);
 }
@@ -297,7 +308,7 @@ long nx_do_crecv(long typesel, void* buf, long count, long nodesel, long ptypese
   recv_target(typesel, nodesel, &comm, &tag, &source);
   MPI_Status st;
   int rc;
-  if (nx_can_block()) {
+  if (can_block()) {
     /* no handler to serve meanwhile: one MPI call instead of Irecv + Wait (SMPI's Recv is the
      * same irecv and wait inside, the same simulated times; every MPI call costs the host time) */
     rc = MPI_Recv(buf, (int)count, MPI_BYTE, source, tag, comm, &st);

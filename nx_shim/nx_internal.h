@@ -44,8 +44,13 @@ void nx_start(int* argc, char*** argv);
 enum { NX_WAIT_SPIN = 0, NX_WAIT_YIELD = 1 };
 int nx_wait_mode(int nodes_here);
 
-/* Waits for an MPI request while serving incoming NX messages and handlers, so that a node
- * waiting in a collective never blocks a sender. */
-void nx_wait_request(MPI_Request* req);
+/* Around every NX collective (nx_collective.cpp), the same on every node. name is the NX call.
+ * begin: the engine notes the call (messages name it) and counts it; end: SMPI runs the
+ * handlers whose messages came while its node was inside the blocking collective. */
+void nx_collective_begin(const char* name);
+void nx_collective_end(void);
+/* Real MPI only: waits for a collective's request while serving incoming NX messages and
+ * handlers, so that a node waiting in a collective never blocks a sender. */
+void nx_wait_collective(MPI_Request* req);
 
 #endif

@@ -1,7 +1,7 @@
 # tests/nx: the NX shim under mpirun (1 to 4 ranks) and under smpirun on the simulated Delta
 # (16 and 512 nodes). The programs are built in both builds (the SMPI build adds this folder
 # from nx_shim/); the tests are registered by the default build only.
-foreach(prog nx_smoke nx_conformance nx_globals nx_bad_use nx_fault nx_period)
+foreach(prog nx_smoke nx_conformance nx_globals nx_bad_use nx_fault nx_period nx_stall)
   add_executable(${prog}${DELTA_SUFFIX} ${prog}.c)
   target_link_libraries(${prog}${DELTA_SUFFIX} nx)
 endforeach()
@@ -123,6 +123,19 @@ nx_expect_failure(nx.period.killproc 3 30
   $<TARGET_FILE:nx_period> killproc)
 nx_expect_failure(nx.period.killcube 3 30 "nx: node 2: killcube\\(-1, -1\\): the job ends"
   $<TARGET_FILE:nx_period> killcube)
+# ---- a collective while handlers are posted on some nodes (tests/nx/nx_stall.c): every node
+# uses the same collective form, every collective's result is right, every request is counted
+set(stall $<TARGET_FILE:nx_stall>)
+foreach(case np3:one np4:one np4:subset)
+  string(REPLACE ":" ";" case "${case}")
+  list(GET case 0 np)
+  list(GET case 1 who)
+  string(REPLACE "np" "" np_n ${np})
+  delta_add_mpi_test(NAME nx.handlers.collectives_${who}.${np} NP ${np_n} TIMEOUT 60
+                     COMMAND ${stall} collectives ${who})
+  set_tests_properties(nx.handlers.collectives_${who}.${np} PROPERTIES PASS_REGULAR_EXPRESSION
+                       "nx_stall collectives: ${np_n} nodes, handlers on [0-9]+, 16 collectives, [0-9]+ requests counted, 0 failures")
+endforeach()
 add_test(NAME nx.mesh.good COMMAND ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS} -np 4 ${bad} mesh --mesh 1x4)
 set_tests_properties(nx.mesh.good PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "mesh 1x4" PROCESSORS 2)
 
@@ -196,6 +209,17 @@ if(DELTA_HAVE_SMPI)
                    --frames 2 --res 128 --quiet)
   set_tests_properties(nx.smpi.activity_preload PROPERTIES TIMEOUT 120 LABELS "smpi" PASS_REGULAR_EXPRESSION
     "smpi_activity_preload: on \\(SimGrid 3.32\\); [1-9][0-9]* activities taken out of their actor's list after a test, 0 lists left alone")
+  # a collective while handlers are posted on one node or on every odd node (SMPI used to mix
+  # its blocking and non-blocking collectives there, which SimGrid reports as a deadlock)
+  foreach(np 4 16)
+    foreach(who one subset)
+      add_test(NAME nx.smpi.handlers.collectives_${who}.np${np}
+               COMMAND ${DELTA_SMPIRUN_DELTA} -np ${np} ${smpi_bin}/nx_stall_smpi collectives ${who})
+      set_tests_properties(nx.smpi.handlers.collectives_${who}.np${np} PROPERTIES TIMEOUT 120
+        LABELS "smpi" PASS_REGULAR_EXPRESSION
+        "nx_stall collectives: ${np} nodes, handlers on [0-9]+, 16 collectives, [0-9]+ requests counted, 0 failures")
+    endforeach()
+  endforeach()
   # period code on the simulated Delta (exit(1) there ends the whole simulation)
   add_test(NAME nx.smpi.period.force_type COMMAND ${DELTA_SMPIRUN_DELTA} -np 4 ${smpi_bin}/nx_period_smpi)
   set_tests_properties(nx.smpi.period.force_type PROPERTIES TIMEOUT 60 LABELS "smpi"
