@@ -15,8 +15,13 @@
  * cannot leave it queued), and SMPI does not tell its full length.
  */
 #include <errno.h>
+#include <signal.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
+
+#include <simgrid/actor.h>
+#include <simgrid/s4u/Engine.hpp>
 
 #include "nx_engine.h"
 
@@ -27,6 +32,83 @@ enum { GLIBC_M_TRIM_THRESHOLD = -1, GLIBC_M_MMAP_THRESHOLD = -3 };
 
 static MPI_Comm g_force_comm = MPI_COMM_NULL;
 
+/* ---- what each node waits in, for SimGrid's deadlock report (docs/NX.md, "Hangs") ----
+ * SimGrid sees MPI activities, not NX calls. Each node notes the NX call it blocks in (a few
+ * stores per wait: host time only, no MPI call, so simulated times do not change) in a record
+ * on the heap, which every node's actor points to (its user data): all simulated nodes share
+ * one address space, while the shim's globals are one copy per node. When SimGrid finds the
+ * simulation deadlocked, node 0's callback prints every node's record, and the job ends with
+ * status 1 (SimGrid 3.32 would end it with 0). */
+struct NxSmpiWait {
+  long node;
+  const char* call; /* the NX call blocked in, 0 when none */
+  long typesel, nodesel;
+  long collectives; /* collectives this node has entered */
+};
+static NxSmpiWait* g_wait = 0;
+
+static void wait_note(const char* call, long typesel, long nodesel) {
+  g_wait->call = call;
+  g_wait->typesel = typesel;
+  g_wait->nodesel = nodesel;
+}
+
+/* Prints every node's record under headline. */
+static void report_waits(const char* headline) {
+  size_t count = sg_actor_count();
+  sg_actor_t* actors = sg_actor_list();
+  NxSmpiWait** by_node = (NxSmpiWait**)calloc((size_t)nx_nodes, sizeof(NxSmpiWait*));
+  for (size_t i = 0; i < count && by_node; i++) {
+    NxSmpiWait* w = (NxSmpiWait*)sg_actor_get_data(actors[i]);
+    if (w && w->node >= 0 && w->node < nx_nodes)
+      by_node[w->node] = w;
+  }
+  fflush(stdout);
+  fprintf(stderr, "nx: %s\n", headline);
+  for (long n = 0; by_node && n < nx_nodes; n++) {
+    NxSmpiWait* w = by_node[n];
+    char from[64], type[64];
+    if (!w) {
+      fprintf(stderr, "nx: node %ld: had ended (returned from main)\n", n);
+      continue;
+    }
+    if (!w->call) {
+      fprintf(stderr, "nx: node %ld: waits outside any NX call (in MPI itself)\n", n);
+      continue;
+    }
+    if (w->typesel == -2) { /* a collective */
+      fprintf(stderr, "nx: node %ld: waits in %s (its collective %ld) for every node to join\n",
+              n, w->call, w->collectives);
+      continue;
+    }
+    if (w->typesel == -1)
+      snprintf(type, sizeof type, "any ordinary type");
+    else
+      snprintf(type, sizeof type, "type %ld", w->typesel);
+    if (w->nodesel == -1)
+      snprintf(from, sizeof from, "any node");
+    else
+      snprintf(from, sizeof from, "node %ld", w->nodesel);
+    fprintf(stderr, "nx: node %ld: waits in %s for a message of %s from %s\n", n, w->call, type,
+            from);
+  }
+  fflush(stderr);
+}
+
+static void report_deadlock(void) {
+  report_waits("the simulation is deadlocked: no node still running can go on");
+  _exit(1); /* no cleanup: every actor is stuck, and SimGrid's own end would return 0 */
+}
+
+/* SimGrid aborts the simulation when a node sends to one that has returned from main (SMPI has
+ * no end-of-job protocol to wait in): say where every node was, then abort as it would. */
+static void report_abort(int sig) {
+  report_waits("SimGrid stopped the simulation (a node that had ended was sent to, or another "
+               "error SimGrid reports above); where each node was:");
+  signal(sig, SIG_DFL);
+  raise(sig);
+}
+
 enum { SLOT_FREE = 0, SLOT_SEND, SLOT_RECV };
 
 struct MsgSlot {
@@ -36,7 +118,7 @@ struct MsgSlot {
   nx_handler_t handler;
   long* info;
   long count;
-  long typesel;
+  long typesel, nodesel;
   MPI_Request req;
 };
 
@@ -72,6 +154,15 @@ void nx_engine_start(void) {
   for (long i = 0; i < NX_MAX_MSGIDS; i++)
     g_free_ids[i] = NX_MAX_MSGIDS - 1 - i;
   g_free_count = NX_MAX_MSGIDS;
+  g_wait = (NxSmpiWait*)calloc(1, sizeof *g_wait);
+  if (!g_wait)
+    nx_fatal("out of memory");
+  g_wait->node = nx_me;
+  sg_actor_self_set_data(g_wait);
+  if (nx_me == 0) { /* one callback and one handler for the whole simulation */
+    simgrid::s4u::Engine::on_deadlock_cb(report_deadlock);
+    signal(SIGABRT, report_abort);
+  }
 }
 
 void nx_engine_finish(void) {}
@@ -227,9 +318,13 @@ static int wait_for(MPI_Request* req, MPI_Status* st) {
  * receive to serve): one MPI call instead of two. A node's own choice: no other node matches it. */
 static int can_block(void) { return g_handler_count == 0 && g_deferred_count == 0; }
 
-void nx_collective_begin(const char*) {}
+void nx_collective_begin(const char* name) {
+  g_wait->collectives++;
+  wait_note(name, -2, -1);
+}
 
 void nx_collective_end(void) {
+  g_wait->call = 0;
   /* the collective blocked in MPI: handlers whose messages came meanwhile run now (nothing to
    * do, and no MPI call, when none is posted: the simulated times stay as they were) */
   poll_handlers();
@@ -308,6 +403,7 @@ long nx_do_crecv(long typesel, void* buf, long count, long nodesel, long ptypese
   recv_target(typesel, nodesel, &comm, &tag, &source);
   MPI_Status st;
   int rc;
+  wait_note(name, typesel, nodesel);
   if (can_block()) {
     /* no handler to serve meanwhile: one MPI call instead of Irecv + Wait (SMPI's Recv is the
      * same irecv and wait inside, the same simulated times; every MPI call costs the host time) */
@@ -317,6 +413,7 @@ long nx_do_crecv(long typesel, void* buf, long count, long nodesel, long ptypese
     MPI_Irecv(buf, (int)count, MPI_BYTE, source, tag, comm, &req);
     rc = wait_for(&req, &st);
   }
+  g_wait->call = 0;
   long type = 0, length = 0, node = 0;
   err = receive_result(rc, &st, count, typesel, soft, &type, &length, &node);
   run_deferred_handlers();
@@ -350,6 +447,7 @@ long nx_do_irecv(long typesel, void* buf, long count, long nodesel, long ptypese
   s->info = info;
   s->count = count;
   s->typesel = typesel;
+  s->nodesel = nodesel;
   MPI_Comm comm;
   int tag, source;
   recv_target(typesel, nodesel, &comm, &tag, &source);
@@ -417,7 +515,9 @@ long nx_do_msgwait(long mid, int soft) {
     return 0;
   }
   MPI_Status st;
+  wait_note(soft ? "_msgwait" : "msgwait", s->typesel, s->nodesel);
   int rc = wait_for(&s->req, &st);
+  g_wait->call = 0;
   int n = 0;
   MPI_Get_count(&st, MPI_BYTE, &n);
   int err = finish_recv(mid, rc, &st);
@@ -475,6 +575,8 @@ long nx_do_probe(long typesel, long nodesel, long ptypesel, long info[], int blo
   MPI_Status st;
   int flag = 0;
   poll_handlers();
+  if (blocking)
+    wait_note(name, typesel, nodesel);
   if (blocking && g_handler_count == 0) {
     MPI_Probe(source, tag, comm, &st);
     flag = 1;
@@ -485,6 +587,7 @@ long nx_do_probe(long typesel, long nodesel, long ptypesel, long info[], int blo
       MPI_Iprobe(source, tag, comm, &flag, &st);
     }
   }
+  g_wait->call = 0;
   if (!flag)
     return 0;
   int n = 0;

@@ -220,6 +220,24 @@ if(DELTA_HAVE_SMPI)
         "nx_stall collectives: ${np} nodes, handlers on [0-9]+, 16 collectives, [0-9]+ requests counted, 0 failures")
     endforeach()
   endforeach()
+  # a deadlocked simulation ends non-zero (SimGrid 3.32 ends it with 0), each node's NX call named
+  # by the shim and SimGrid's listing summed up by smpirun-delta; a node that returns from main
+  # while the others wait for it in gsync is named too (SimGrid aborts on the send to it)
+  set(sstall ${smpi_bin}/nx_stall_smpi)
+  add_test(NAME nx.smpi.hang.deadlock
+           COMMAND ${NX_EXPECT_FAILURE} "nx: node 1: waits in crecvx for a message of type 5 from node 0"
+                   ${DELTA_SMPIRUN_DELTA} -np 4 ${sstall} deadlock)
+  add_test(NAME nx.smpi.hang.deadlock_summary
+           COMMAND ${NX_EXPECT_FAILURE} "smpirun-delta: the simulation deadlocked: 4 of 4 nodes wait"
+                   ${DELTA_SMPIRUN_DELTA} -np 4 ${sstall} deadlock)
+  add_test(NAME nx.smpi.exit.early_gsync
+           COMMAND ${NX_EXPECT_FAILURE} "nx: node 1: had ended \\(returned from main\\)"
+                   ${DELTA_SMPIRUN_DELTA} -np 4 ${sstall} early_gsync)
+  add_test(NAME nx.smpi.exit.early_crecv
+           COMMAND ${NX_EXPECT_FAILURE} "nx: node 0: waits in crecvx for a message of type 5 from node 1"
+                   ${DELTA_SMPIRUN_DELTA} -np 4 ${sstall} early_crecv)
+  set_tests_properties(nx.smpi.hang.deadlock nx.smpi.hang.deadlock_summary nx.smpi.exit.early_gsync
+                       nx.smpi.exit.early_crecv PROPERTIES TIMEOUT 60 LABELS "smpi;bad_use")
   # period code on the simulated Delta (exit(1) there ends the whole simulation)
   add_test(NAME nx.smpi.period.force_type COMMAND ${DELTA_SMPIRUN_DELTA} -np 4 ${smpi_bin}/nx_period_smpi)
   set_tests_properties(nx.smpi.period.force_type PROPERTIES TIMEOUT 60 LABELS "smpi"
