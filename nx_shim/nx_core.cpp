@@ -110,6 +110,19 @@ int nx_wait_mode(int nodes_here) {
   exit(2);
 }
 
+double nx_timeout_seconds(void) {
+  const char* text = getenv("NX_TIMEOUT");
+  if (!text || !*text)
+    return NX_DEFAULT_TIMEOUT;
+  char* end = 0;
+  double s = strtod(text, &end);
+  if (*end != '\0' || !(s >= 0) || s > 1e9) {
+    fprintf(stderr, "nx: NX_TIMEOUT='%s': expected seconds (0 turns the watchdog off)\n", text);
+    exit(2);
+  }
+  return s;
+}
+
 #ifndef NX_SMPI
 /* When the shim's waits yield (nx_engine_mpi.cpp, "waiting"), Open MPI's own yield at every empty
  * poll (mpi_yield_when_idle, on by default when mpirun oversubscribes) is turned off unless the

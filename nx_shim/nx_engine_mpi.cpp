@@ -17,11 +17,35 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "nx_engine.h"
 
 static int g_finishing = 0;
 static long g_tag_limit = 0; /* types below travel as the MPI tag; tag g_tag_limit marks a header */
+
+/* ---- the end of the job (docs/NX.md, "Start and end") ----
+ * A node that ends with status 0 announces it to every other node on g_ctl_comm, the shim's own
+ * communicator (so nothing of the shim's can match a user's collective or message), then keeps
+ * taking what others send it until every node has announced its end and every message sent to
+ * it has been taken; then MPI_Finalize. Each announcement carries how many collectives the node
+ * took part in and how many NX messages it sent to that node, so a node still waiting can tell
+ * when a wait can no longer complete: a collective that an ended node never joined, a receive
+ * from an ended node all of whose messages have been taken (or from any node, when every other
+ * node has ended so). It then ends the job naming both (wait_hopeless). */
+static MPI_Comm g_ctl_comm = MPI_COMM_NULL;
+enum { CTL_ENDED = 1 };
+struct PeerEnd {
+  int ended;
+  long collectives; /* collectives it took part in */
+  long sent_to_me;  /* NX messages it sent to this node */
+};
+static PeerEnd* g_peer_end = 0;
+static long g_peers_ended = 0;
+static long* g_sent_to = 0;     /* NX messages this node sent to each node */
+static long* g_taken_from = 0;  /* NX messages this node took from MPI, by sender */
+static long g_collectives = 0;  /* collectives this node has entered */
+static const char* g_collective_name = "";
 
 /* ---- waiting (docs/NX.md, "Waiting") ----
  * A wait polls. With a core for every node of this host that is the lowest latency. With more
@@ -29,9 +53,19 @@ static long g_tag_limit = 0; /* types below travel as the MPI tag; tag g_tag_lim
  * NX_SPIN_POLLS polls in vain it yields at every further poll. Open MPI would yield at every
  * empty poll anywhere (mpi_yield_when_idle, its default when oversubscribed), also in DPFS's
  * msgdone polls between triangles, where the node has work of its own: nx_start turns that off
- * unless the user set it (nx_core.cpp). NX_WAIT=spin or yield overrides the choice. */
+ * unless the user set it (nx_core.cpp). NX_WAIT=spin or yield overrides the choice.
+ * Every NX_SLOW_POLLS polls in vain (a few hundred microseconds) a wait looks further: whether a
+ * node it waits for has ended (below, "the end of the job"), whether NX_TIMEOUT has passed
+ * with no message arriving, and, once it has found nothing for NX_BACKOFF_AFTER seconds, it
+ * sleeps between polls, from NX_SLEEP_FIRST_NS doubling to NX_SLEEP_MAX_NS, so a stalled job
+ * does not burn its cores. A message arriving puts the wait back to polling at full speed. */
 #define NX_SPIN_POLLS 64
+#define NX_SLOW_POLLS 1024 /* a power of two */
+#define NX_BACKOFF_AFTER 0.1
+#define NX_SLEEP_FIRST_NS 20000L
+#define NX_SLEEP_MAX_NS 1000000L
 static int g_idle_yield = 0;
+static double g_timeout = 0; /* NX_TIMEOUT seconds, 0: off */
 
 static void idle_setup(void) {
   /* collective, whatever NX_WAIT says on this node */
@@ -41,16 +75,62 @@ static void idle_setup(void) {
   MPI_Comm_size(local, &here);
   MPI_Comm_free(&local);
   g_idle_yield = nx_wait_mode(here) == NX_WAIT_YIELD;
+  g_timeout = nx_timeout_seconds();
 }
 
-/* After one poll of a wait: *polls counts the polls in vain since the last that took something. */
-static void idle_after_poll(int* polls, int progressed) {
-  if (progressed || !g_idle_yield) {
-    *polls = 0;
+/* What a wait waits for, for the messages that name it. */
+enum { WAIT_RECV = 0, WAIT_SEND, WAIT_COLLECTIVE, WAIT_END };
+struct Wait {
+  const char* call;
+  int kind;
+  long typesel, nodesel; /* WAIT_RECV (and probes) */
+  long type, node, bytes; /* WAIT_SEND */
+  long collective;        /* WAIT_COLLECTIVE: this node's collective number */
+  long vain;              /* polls in vain since the last message */
+  double since;           /* when the wait last saw a message (0: not looked yet) */
+  long sleep_ns;          /* 0 while polling at full speed */
+};
+
+static void wait_init(Wait* w, const char* call, int kind) {
+  memset(w, 0, sizeof *w);
+  w->call = call;
+  w->kind = kind;
+}
+
+static void recv_wait(Wait* w, const char* call, long typesel, long nodesel) {
+  wait_init(w, call, WAIT_RECV);
+  w->typesel = typesel;
+  w->nodesel = nodesel;
+}
+
+static void send_wait(Wait* w, const char* call, long type, long node, long bytes) {
+  wait_init(w, call, WAIT_SEND);
+  w->type = type;
+  w->node = node;
+  w->bytes = bytes;
+}
+
+static double now_seconds(void) {
+  struct timespec ts;
+  clock_gettime(CLOCK_MONOTONIC, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static void wait_slow_path(Wait* w);
+
+/* After one poll of a wait; progressed: the poll took a message. */
+static void idle_after_poll(Wait* w, int progressed) {
+  if (progressed) {
+    w->vain = 0;
+    w->since = 0;
+    w->sleep_ns = 0;
     return;
   }
-  if (++*polls >= NX_SPIN_POLLS)
+  w->vain++;
+  if (g_idle_yield && w->vain >= NX_SPIN_POLLS)
     sched_yield();
+  if (w->sleep_ns || (w->vain & (NX_SLOW_POLLS - 1)) == 0)
+    wait_slow_path(w);
 }
 
 /* ---- posted receives and the unexpected queue ---- */
@@ -92,6 +172,7 @@ struct MsgSlot {
   MPI_Request* reqs; /* inline_reqs, or malloc'd for a send to -1 */
   PostedRecv recv;
   long* info;
+  long send_type, send_node, send_bytes; /* a send's, for messages */
 };
 
 static MsgSlot g_slots[NX_MAX_MSGIDS];
@@ -123,16 +204,13 @@ void nx_engine_start(void) {
   for (long i = 0; i < NX_MAX_MSGIDS; i++)
     g_free_ids[i] = NX_MAX_MSGIDS - 1 - i;
   g_free_count = NX_MAX_MSGIDS;
+  MPI_Comm_dup(MPI_COMM_WORLD, &g_ctl_comm);
+  g_peer_end = (PeerEnd*)calloc((size_t)nx_nodes, sizeof(PeerEnd));
+  g_sent_to = (long*)calloc((size_t)nx_nodes, sizeof(long));
+  g_taken_from = (long*)calloc((size_t)nx_nodes, sizeof(long));
+  if (!g_peer_end || !g_sent_to || !g_taken_from)
+    nx_fatal("out of memory starting NX on %ld nodes", nx_nodes);
   idle_setup();
-}
-
-void nx_engine_finish(void) {
-  /* Keep serving incoming messages until every node is done, so that no sender is left
-   * waiting on a node that has already returned from main. */
-  g_finishing = 1;
-  MPI_Request req;
-  MPI_Ibarrier(nx_comm, &req);
-  nx_wait_collective(&req);
 }
 
 /* ---- matching ---- */
@@ -264,6 +342,7 @@ static void recv_probed(void* buf, int count, MPI_Datatype type, ProbedMessage* 
 static void handle_message(ProbedMessage* m) {
   long node = m->st.MPI_SOURCE;
   long type = m->st.MPI_TAG;
+  g_taken_from[node]++;
   int length_int = 0;
   MPI_Get_count(&m->st, MPI_BYTE, &length_int);
   long length = length_int;
@@ -327,34 +406,188 @@ static void run_deferred_handlers(void) {
 }
 
 /* One step of a wait: one more message taken from MPI, or a poll in vain (idle_after_poll). */
-static void wait_step(int* polls) {
-  idle_after_poll(polls, poll_once());
+static void wait_step(Wait* w) {
+  idle_after_poll(w, poll_once());
 }
 
-void nx_collective_begin(const char*) {}
+void nx_collective_begin(const char* name) {
+  g_collectives++;
+  g_collective_name = name;
+}
 void nx_collective_end(void) {}
 
 void nx_wait_collective(MPI_Request* req) {
-  int polls = 0;
+  Wait w;
+  wait_init(&w, g_collective_name, WAIT_COLLECTIVE);
+  w.collective = g_collectives;
   for (;;) {
     run_deferred_handlers();
     int flag = 0;
     MPI_Test(req, &flag, MPI_STATUS_IGNORE);
     if (flag)
       return;
-    wait_step(&polls);
+    wait_step(&w);
   }
 }
 
-static void wait_requests(MPI_Request* reqs, int n) {
-  int polls = 0;
+/* Takes the end announcements that have arrived; returns how many. */
+static int poll_ended(void) {
+  int got = 0;
+  for (;;) {
+    int flag = 0;
+    MPI_Status st;
+    MPI_Iprobe(MPI_ANY_SOURCE, CTL_ENDED, g_ctl_comm, &flag, &st);
+    if (!flag)
+      return got;
+    long msg[2];
+    MPI_Recv(msg, 2, MPI_LONG, st.MPI_SOURCE, CTL_ENDED, g_ctl_comm, MPI_STATUS_IGNORE);
+    PeerEnd* e = &g_peer_end[st.MPI_SOURCE];
+    if (!e->ended)
+      g_peers_ended++;
+    e->ended = 1;
+    e->collectives = msg[0];
+    e->sent_to_me = msg[1];
+    got++;
+  }
+}
+
+/* 1 when node k has ended and every message it sent this node has been taken. */
+static int peer_done(long k) {
+  if (k == nx_me)
+    return g_taken_from[k] >= g_sent_to[k];
+  return g_peer_end[k].ended && g_taken_from[k] >= g_peer_end[k].sent_to_me;
+}
+
+static const char* const ended_how = "returned from main or called exit(0)";
+
+/* Ends the job when w can never complete because nodes it waits for have ended. */
+static void wait_hopeless(const Wait* w) {
+  if (g_peers_ended == 0)
+    return;
+  if (w->kind == WAIT_COLLECTIVE) {
+    for (long k = 0; k < nx_nodes; k++)
+      if (k != nx_me && g_peer_end[k].ended && g_peer_end[k].collectives < w->collective)
+        nx_fatal("%s: node %ld has ended (%s) without joining this collective (this node's "
+                 "collective %ld; node %ld took part in %ld): the job cannot go on",
+                 w->call, k, ended_how, w->collective, k, g_peer_end[k].collectives);
+    return;
+  }
+  if (w->kind != WAIT_RECV)
+    return; /* an ended node still takes what is sent to it, so sends complete */
+  char type[48];
+  if (w->typesel == -1)
+    snprintf(type, sizeof type, "any ordinary type");
+  else
+    snprintf(type, sizeof type, "type %ld", w->typesel);
+  if (w->nodesel >= 0) {
+    if (w->nodesel != nx_me && peer_done(w->nodesel))
+      nx_fatal("%s: waits for a message of %s from node %ld, which has ended (%s) and sent "
+               "nothing more: the job cannot go on",
+               w->call, type, w->nodesel, ended_how);
+    return;
+  }
+  for (long k = 0; k < nx_nodes; k++)
+    if (!peer_done(k))
+      return;
+  nx_fatal("%s: waits for a message of %s from any node, but every other node has ended (%s) "
+           "and sent nothing more: the job cannot go on",
+           w->call, type, ended_how);
+}
+
+/* What w waits for, in words, for the watchdog's message. */
+static void wait_describe(const Wait* w, char* text, size_t len) {
+  if (w->kind == WAIT_COLLECTIVE) {
+    int at = snprintf(text, len, "for every node to join it (this node's collective %ld", w->collective);
+    for (long k = 0; k < nx_nodes && at > 0 && (size_t)at < len; k++)
+      if (g_peer_end[k].ended)
+        at += snprintf(text + at, len - (size_t)at, "; node %ld has ended", k);
+    if (at > 0 && (size_t)at < len)
+      snprintf(text + at, len - (size_t)at, ")");
+  } else if (w->kind == WAIT_SEND) {
+    snprintf(text, len, "for node %ld to take its message of type %ld (%ld bytes)", w->node,
+             w->type, w->bytes);
+  } else {
+    char type[48], from[48];
+    if (w->typesel == -1)
+      snprintf(type, sizeof type, "any ordinary type");
+    else
+      snprintf(type, sizeof type, "type %ld", w->typesel);
+    if (w->nodesel == -1)
+      snprintf(from, sizeof from, "any node");
+    else
+      snprintf(from, sizeof from, "node %ld", w->nodesel);
+    snprintf(text, len, "for a message of %s from %s", type, from);
+  }
+}
+
+/* Every NX_SLOW_POLLS polls in vain, or at every poll once sleeping: ended peers, the
+ * watchdog, the back-off. */
+static void wait_slow_path(Wait* w) {
+  double now = now_seconds();
+  if (w->since == 0)
+    w->since = now;
+  poll_ended();
+  wait_hopeless(w);
+  double idle = now - w->since;
+  if (g_timeout > 0 && idle >= g_timeout && w->kind != WAIT_END) {
+    char what[256];
+    wait_describe(w, what, sizeof what);
+    nx_fatal("NX_TIMEOUT: %s has waited %.0f s %s, with no message arriving; ending the job "
+             "(NX_TIMEOUT=%g s; 0 turns the watchdog off)",
+             w->call, idle, what, g_timeout);
+  }
+  if (idle < NX_BACKOFF_AFTER)
+    return;
+  w->sleep_ns = w->sleep_ns ? w->sleep_ns * 2 : NX_SLEEP_FIRST_NS;
+  if (w->sleep_ns > NX_SLEEP_MAX_NS)
+    w->sleep_ns = NX_SLEEP_MAX_NS;
+  struct timespec ts = {0, w->sleep_ns};
+  nanosleep(&ts, 0);
+}
+
+void nx_engine_finish(void) {
+  /* The end protocol above: announce, then keep taking messages until every node has ended
+   * and everything sent here has been taken, so no sender is left waiting on this node. */
+  g_finishing = 1;
+  long* msgs = (long*)malloc(sizeof(long) * 2 * (size_t)nx_nodes);
+  MPI_Request* reqs = (MPI_Request*)malloc(sizeof(MPI_Request) * (size_t)nx_nodes);
+  if (!msgs || !reqs)
+    nx_fatal("out of memory at the end of the job");
+  int nreq = 0;
+  for (long k = 0; k < nx_nodes; k++) {
+    if (k == nx_me)
+      continue;
+    msgs[2 * k] = g_collectives;
+    msgs[2 * k + 1] = g_sent_to[k];
+    MPI_Isend(&msgs[2 * k], 2, MPI_LONG, (int)k, CTL_ENDED, g_ctl_comm, &reqs[nreq++]);
+  }
+  Wait w;
+  wait_init(&w, "the end of the job", WAIT_END);
+  for (;;) {
+    poll_ended();
+    int all = g_peers_ended == nx_nodes - 1;
+    for (long k = 0; all && k < nx_nodes; k++)
+      all = peer_done(k);
+    int sent = 0;
+    MPI_Testall(nreq, reqs, &sent, MPI_STATUSES_IGNORE);
+    if (all && sent)
+      break;
+    wait_step(&w);
+  }
+  free(msgs);
+  free(reqs);
+  MPI_Comm_free(&g_ctl_comm);
+}
+
+/* Waits for a send's requests: w says which (csend, msgwait, msgcancel of a send). */
+static void wait_requests(MPI_Request* reqs, int n, Wait* w) {
   for (;;) {
     int flag = 0;
     MPI_Testall(n, reqs, &flag, MPI_STATUSES_IGNORE);
     if (flag)
       return;
     run_deferred_handlers();
-    wait_step(&polls);
+    wait_step(w);
   }
 }
 
@@ -412,6 +645,7 @@ static long take_slot(int soft) {
 
 /* Starts the MPI sends of one NX message to one node; returns how many requests it used. */
 static int start_one_send(long type, const void* buf, long count, long node, MPI_Request* reqs) {
+  g_sent_to[node]++;
   if (type >= g_tag_limit) {
     /* the 16-byte header goes eagerly; the body may wait for its receiver like any other */
     long header[2] = {type, count};
@@ -455,8 +689,11 @@ int nx_do_csend(long type, const void* buf, long count, long node, int soft) {
   MsgSlot s;
   s.reqs = s.inline_reqs;
   start_send(&s, type, buf, count, node);
-  if (s.nreq > 0)
-    wait_requests(s.reqs, s.nreq);
+  if (s.nreq > 0) {
+    Wait w;
+    send_wait(&w, soft ? "_csend" : "csend", type, node, count);
+    wait_requests(s.reqs, s.nreq, &w);
+  }
   if (s.reqs != s.inline_reqs)
     free(s.reqs);
   return 0;
@@ -480,6 +717,9 @@ long nx_do_isend(long type, const void* buf, long count, long node, int soft) {
   }
   MsgSlot* s = &g_slots[mid];
   s->kind = SLOT_SEND;
+  s->send_type = type;
+  s->send_node = node;
+  s->send_bytes = count;
   start_send(s, type, buf, count, node);
   return mid;
 }
@@ -515,12 +755,13 @@ long nx_do_crecv(long typesel, void* buf, long count, long nodesel, long ptypese
   init_post(&p, typesel, buf, count, nodesel, ptypesel, 0, soft, -1);
   if (!take_from_queue(&p)) {
     posted_append(&p);
-    int polls = 0;
+    Wait w;
+    recv_wait(&w, name, typesel, nodesel);
     while (!p.done) {
       run_deferred_handlers();
       if (p.done)
         break;
-      wait_step(&polls);
+      wait_step(&w);
     }
   }
   run_deferred_handlers();
@@ -626,16 +867,18 @@ long nx_do_msgwait(long mid, int soft) {
   MsgSlot* s = lookup_slot(mid, "msgwait", soft);
   if (!s)
     return -1;
+  Wait w;
   if (s->kind == SLOT_SEND) {
+    send_wait(&w, soft ? "_msgwait" : "msgwait", s->send_type, s->send_node, s->send_bytes);
     if (s->nreq > 0)
-      wait_requests(s->reqs, s->nreq);
+      wait_requests(s->reqs, s->nreq, &w);
   } else {
-    int polls = 0;
+    recv_wait(&w, soft ? "_msgwait" : "msgwait", s->recv.typesel, s->recv.nodesel);
     while (!s->recv.done) {
       run_deferred_handlers();
       if (s->recv.done)
         break;
-      wait_step(&polls);
+      wait_step(&w);
     }
   }
   run_deferred_handlers();
@@ -653,8 +896,10 @@ long nx_do_msgcancel(long mid, int soft) {
   if (!s)
     return -1;
   if (s->kind == SLOT_SEND) {
+    Wait w;
+    send_wait(&w, soft ? "_msgcancel" : "msgcancel", s->send_type, s->send_node, s->send_bytes);
     if (s->nreq > 0)
-      wait_requests(s->reqs, s->nreq);
+      wait_requests(s->reqs, s->nreq, &w);
   } else if (!s->recv.done) {
     posted_remove(&s->recv);
   }
@@ -693,11 +938,12 @@ long nx_do_probe(long typesel, long nodesel, long ptypesel, long info[], int blo
   QueuedMessage* q;
   drain_available();
   run_deferred_handlers();
-  int polls = 0;
+  Wait w;
+  recv_wait(&w, name, typesel, nodesel);
   while (!(q = find_queued(typesel, nodesel, ptypesel))) {
     if (!blocking)
       return 0;
-    wait_step(&polls);
+    wait_step(&w);
     run_deferred_handlers();
   }
   nx_set_msginfo(q->type, q->length, q->node);

@@ -154,6 +154,8 @@ void nx_engine_start(void) {
   for (long i = 0; i < NX_MAX_MSGIDS; i++)
     g_free_ids[i] = NX_MAX_MSGIDS - 1 - i;
   g_free_count = NX_MAX_MSGIDS;
+  (void)nx_timeout_seconds(); /* checked as in the MPI build; the watchdog is off here (the
+                                simulation finds deadlocks itself, and host time is not its clock) */
   g_wait = (NxSmpiWait*)calloc(1, sizeof *g_wait);
   if (!g_wait)
     nx_fatal("out of memory");

@@ -43,6 +43,10 @@ void nx_start(int* argc, char*** argv);
  * more nodes than cores). nodes_here: the nodes on this host. A bad NX_WAIT ends the job. */
 enum { NX_WAIT_SPIN = 0, NX_WAIT_YIELD = 1 };
 int nx_wait_mode(int nodes_here);
+/* NX_TIMEOUT in seconds (unset: NX_DEFAULT_TIMEOUT; 0: the watchdog is off). A bad value ends
+ * the job. */
+#define NX_DEFAULT_TIMEOUT 600.0
+double nx_timeout_seconds(void);
 
 /* Around every NX collective (nx_collective.cpp), the same on every node. name is the NX call.
  * begin: the engine notes the call (messages name it) and counts it; end: SMPI runs the

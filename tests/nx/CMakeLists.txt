@@ -136,6 +136,37 @@ foreach(case np3:one np4:one np4:subset)
   set_tests_properties(nx.handlers.collectives_${who}.${np} PROPERTIES PASS_REGULAR_EXPRESSION
                        "nx_stall collectives: ${np_n} nodes, handlers on [0-9]+, 16 collectives, [0-9]+ requests counted, 0 failures")
 endforeach()
+# ---- a node that ends while others wait for it (docs/NX.md, "Start and end"): the job ends,
+# non-zero, naming the ended node and the wait; no collective completes without it
+nx_expect_failure(nx.exit.early_gsync 3 30
+  "gsync: node 1 has ended \\(returned from main or called exit\\(0\\)\\) without joining this collective"
+  ${stall} early_gsync)
+nx_expect_failure(nx.exit.early_crecv 3 30
+  "crecvx: waits for a message of type 5 from node 1, which has ended"
+  ${stall} early_crecv)
+# ---- a node that stops making progress: NX_TIMEOUT ends the job naming the wait, and the
+# waiting nodes sleep meanwhile (under a fifth of a core each over a 3 s stall)
+nx_expect_failure(nx.timeout.stop 3 30
+  "node 0: NX_TIMEOUT: crecvx has waited [0-9]+ s for a message of type 5 from node 1, with no message arriving|node 2: NX_TIMEOUT: gsync has waited [0-9]+ s for every node to join it"
+  -x NX_TIMEOUT=2 ${stall} stop)
+nx_expect_failure(nx.timeout.livelock 3 30
+  "NX_TIMEOUT: gsync has waited [0-9]+ s for every node to join it"
+  -x NX_TIMEOUT=2 ${stall} livelock)
+nx_expect_failure(nx.timeout.bad_value 2 30 "nx: NX_TIMEOUT='soon': expected seconds"
+  -x NX_TIMEOUT=soon ${stall} stall 0)
+foreach(mode auto spin)
+  delta_add_mpi_test(NAME nx.wait.stall_cpu_${mode} NP 3 TIMEOUT 60
+                     COMMAND -x NX_WAIT=${mode} ${stall} stall 3)
+  set_tests_properties(nx.wait.stall_cpu_${mode} PROPERTIES
+    PASS_REGULAR_EXPRESSION "node 0 waited [0-9.]+ s in crecvx using [0-9]+% of a core: low"
+    FAIL_REGULAR_EXPRESSION "HIGH")
+endforeach()
+# a job hung with the watchdog off still ends promptly on SIGTERM (ctest's, a batch system's)
+add_test(NAME nx.exit.sigterm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ends_after_term.sh 3 10 ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS}
+                 -np 3 -x NX_TIMEOUT=0 ${stall} stop)
+set_tests_properties(nx.exit.sigterm PROPERTIES TIMEOUT 60 LABELS "mpi;bad_use" PROCESSORS 2
+                     PASS_REGULAR_EXPRESSION "ends_after_term: ended within")
 add_test(NAME nx.mesh.good COMMAND ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS} -np 4 ${bad} mesh --mesh 1x4)
 set_tests_properties(nx.mesh.good PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "mesh 1x4" PROCESSORS 2)
 

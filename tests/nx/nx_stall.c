@@ -7,10 +7,12 @@
  *   deadlock                 nodes 0 and 1 wait in crecvx for each other, the others in gsync
  *   early_gsync              node 1 returns from main with 0 while the others wait in gsync
  *   early_crecv              node 1 returns while node 0 waits in crecvx for a message from it
- *                            and the others in gsync
+ *                            and the others in crecvx for one from node 0 (so only node 0 can
+ *                            tell that its wait cannot complete)
  *   stop                     node 1 stops itself (SIGSTOP) while node 0 waits in crecvx for it
  *                            and the others in gsync
  *   livelock                 node 1 sleeps in a loop, never calling NX, while the others wait
+ *                            in gsync
  *   stall SECONDS            node 1 sleeps SECONDS, then sends node 0 its message and joins
  *                            gsync: the waiting nodes report the CPU they used meanwhile
  */
@@ -172,7 +174,7 @@ int main(int argc, char** argv) {
     if (me == 0)
       crecvx(5, &v, sizeof v, 1, -1, 0);
     else
-      gsync();
+      crecvx(6, &v, sizeof v, 0, -1, 0);
   } else if (strcmp(what, "stop") == 0 || strcmp(what, "livelock") == 0) {
     if (me == 1) {
       if (what[0] == 's')
@@ -180,7 +182,7 @@ int main(int argc, char** argv) {
       for (;;)
         usleep(10000);
     }
-    if (me == 0)
+    if (me == 0 && what[0] == 's')
       crecvx(5, &v, sizeof v, 1, -1, 0);
     else
       gsync();
