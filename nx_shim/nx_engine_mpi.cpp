@@ -91,10 +91,15 @@ struct Wait {
   long sleep_ns;          /* 0 while polling at full speed */
 };
 
+/* field by field, not memset: csend sets one up for every message */
 static void wait_init(Wait* w, const char* call, int kind) {
-  memset(w, 0, sizeof *w);
   w->call = call;
   w->kind = kind;
+  w->typesel = w->nodesel = -1;
+  w->type = w->node = w->bytes = w->collective = 0;
+  w->vain = 0;
+  w->since = 0;
+  w->sleep_ns = 0;
 }
 
 static void recv_wait(Wait* w, const char* call, long typesel, long nodesel) {
