@@ -269,6 +269,11 @@ if(DELTA_HAVE_SMPI)
                    ${DELTA_SMPIRUN_DELTA} -np 4 ${sstall} early_crecv)
   set_tests_properties(nx.smpi.hang.deadlock nx.smpi.hang.deadlock_summary nx.smpi.exit.early_gsync
                        nx.smpi.exit.early_crecv PROPERTIES TIMEOUT 60 LABELS "smpi;bad_use")
+  # smpirun-delta reads the simulation's stderr for a deadlock report: its stdout stays stdout
+  add_test(NAME nx.smpi.wrapper.stdout
+           COMMAND sh -c "\"$0\" -np 4 \"$1\" 2>/dev/null" ${DELTA_SMPIRUN_DELTA} ${smpi_bin}/nx_period_smpi)
+  set_tests_properties(nx.smpi.wrapper.stdout PROPERTIES TIMEOUT 60 LABELS "smpi"
+                       PASS_REGULAR_EXPRESSION "nx_period: 4 nodes, FORCE_TYPE \\+ mynode\\(\\): 0 wrong")
   # period code on the simulated Delta (exit(1) there ends the whole simulation)
   add_test(NAME nx.smpi.period.force_type COMMAND ${DELTA_SMPIRUN_DELTA} -np 4 ${smpi_bin}/nx_period_smpi)
   set_tests_properties(nx.smpi.period.force_type PROPERTIES TIMEOUT 60 LABELS "smpi"
