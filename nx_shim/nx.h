@@ -28,6 +28,11 @@
  *    never inside another handler, and not while masktrap(1) is in force.
  *  - msgcancel of a send waits until its buffer is reusable (MPI cannot take a send back);
  *    msgcancel of a receive withdraws it if it has not matched yet.
+ *  - Collectives are the same on every node whether or not it has handlers posted.
+ *  - No hang (docs/NX.md, "Hangs"): a wait that a node which has ended can no longer satisfy
+ *    ends the job naming both; NX_TIMEOUT=seconds (600 by default, 0 off) ends a job whose node
+ *    has waited that long in one call with no message arriving; a deadlocked simulation ends
+ *    with status 1, each node's call named.
  */
 #ifndef NX_SHIM_NX_H
 #define NX_SHIM_NX_H
