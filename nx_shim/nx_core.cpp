@@ -110,6 +110,19 @@ int nx_wait_mode(int nodes_here) {
   exit(2);
 }
 
+double nx_timeout_seconds(void) {
+  const char* text = getenv("NX_TIMEOUT");
+  if (!text || !*text)
+    return NX_DEFAULT_TIMEOUT;
+  char* end = 0;
+  double s = strtod(text, &end);
+  if (*end != '\0' || !(s >= 0) || s > 1e9) {
+    fprintf(stderr, "nx: NX_TIMEOUT='%s': expected seconds (0 turns the watchdog off)\n", text);
+    exit(2);
+  }
+  return s;
+}
+
 #ifndef NX_SMPI
 /* When the shim's waits yield (nx_engine_mpi.cpp, "waiting"), Open MPI's own yield at every empty
  * poll (mpi_yield_when_idle, on by default when mpirun oversubscribes) is turned off unless the
@@ -318,5 +331,21 @@ void flick(void) {
   NX_ENSURE_STARTED();
   nx_do_flick();
 }
+
+/* The Delta's killproc ended the process of type ptype on a node (-1: every node, every
+ * ptype); killcube ended the processes of the whole cube. Here a node is one process and the
+ * job cannot go on without any of them, so both end the job, naming the caller and what it
+ * asked for, with status 1 (nx_fatal: no other node is left waiting). */
+void killproc(long node, long ptype) {
+  NX_ENSURE_STARTED();
+  nx_fatal("killproc(%ld, %ld): %s; a process here is a whole node, so the job ends", node,
+           ptype, node == -1 ? "every node's process ended" : "that node's process ended");
+}
+void killcube(long node, long ptype) {
+  NX_ENSURE_STARTED();
+  nx_fatal("killcube(%ld, %ld): the job ends", node, ptype);
+}
+/* The Delta's node light: nothing to show here; any value is accepted. */
+void led(long) {}
 
 } /* extern "C" */

@@ -17,6 +17,18 @@ extern int nx_started;
 extern MPI_Comm nx_comm;
 extern long nx_me, nx_nodes;
 
+/* One node's NX_FAULT (nx_fault.h reads and fires it); defined in nx_core.cpp with the rest of
+ * the shim's state (a plain global, so SMPI's privatisation keeps it per node: C++ inline
+ * variables would be one GNU-unique copy for all simulated nodes). */
+struct NxFault {
+  int armed; /* 1 while the fault waits to fire on this node */
+  int mode;
+  long type_lo, type_hi, k;
+  long seen; /* matching sends (or blocking waits) so far */
+  char spec[128];
+};
+extern NxFault nx_fault;
+
 void nx_start(int* argc, char*** argv);
 #define NX_ENSURE_STARTED()                  \
   do {                                       \
@@ -31,9 +43,18 @@ void nx_start(int* argc, char*** argv);
  * more nodes than cores). nodes_here: the nodes on this host. A bad NX_WAIT ends the job. */
 enum { NX_WAIT_SPIN = 0, NX_WAIT_YIELD = 1 };
 int nx_wait_mode(int nodes_here);
+/* NX_TIMEOUT in seconds (unset: NX_DEFAULT_TIMEOUT; 0: the watchdog is off). A bad value ends
+ * the job. */
+#define NX_DEFAULT_TIMEOUT 600.0
+double nx_timeout_seconds(void);
 
-/* Waits for an MPI request while serving incoming NX messages and handlers, so that a node
- * waiting in a collective never blocks a sender. */
-void nx_wait_request(MPI_Request* req);
+/* Around every NX collective (nx_collective.cpp), the same on every node. name is the NX call.
+ * begin: the engine notes the call (messages name it) and counts it; end: SMPI runs the
+ * handlers whose messages came while its node was inside the blocking collective. */
+void nx_collective_begin(const char* name);
+void nx_collective_end(void);
+/* Real MPI only: waits for a collective's request while serving incoming NX messages and
+ * handlers, so that a node waiting in a collective never blocks a sender. */
+void nx_wait_collective(MPI_Request* req);
 
 #endif

@@ -1,7 +1,7 @@
 # tests/nx: the NX shim under mpirun (1 to 4 ranks) and under smpirun on the simulated Delta
 # (16 and 512 nodes). The programs are built in both builds (the SMPI build adds this folder
 # from nx_shim/); the tests are registered by the default build only.
-foreach(prog nx_smoke nx_conformance nx_globals nx_bad_use nx_fault)
+foreach(prog nx_smoke nx_conformance nx_globals nx_bad_use nx_fault nx_period nx_stall)
   add_executable(${prog}${DELTA_SUFFIX} ${prog}.c)
   target_link_libraries(${prog}${DELTA_SUFFIX} nx)
 endforeach()
@@ -113,6 +113,60 @@ set_tests_properties(nx.fault.stray PROPERTIES PASS_REGULAR_EXPRESSION
 delta_add_mpi_test(NAME nx.fault.unset NP 2 TIMEOUT 30 COMMAND ${fault})
 set_tests_properties(nx.fault.unset PROPERTIES PASS_REGULAR_EXPRESSION
   "node 0 got: 100/16 200/16 100/24 200/16 100/32[\r\n]")
+# ---- period code (tests/nx/nx_period.c): FORCE_TYPE + mynode() as the iPSC headers had it, led,
+# and killproc/killcube ending the job with the caller's message
+delta_add_mpi_test(NAME nx.period.force_type NP 3 TIMEOUT 60 COMMAND $<TARGET_FILE:nx_period>)
+set_tests_properties(nx.period.force_type PROPERTIES
+                     PASS_REGULAR_EXPRESSION "nx_period: 3 nodes, FORCE_TYPE \\+ mynode\\(\\): 0 wrong")
+nx_expect_failure(nx.period.killproc 3 30
+  "nx: node 1: killproc\\(0, 0\\): that node's process ended; a process here is a whole node, so the job ends"
+  $<TARGET_FILE:nx_period> killproc)
+nx_expect_failure(nx.period.killcube 3 30 "nx: node 2: killcube\\(-1, -1\\): the job ends"
+  $<TARGET_FILE:nx_period> killcube)
+# ---- a collective while handlers are posted on some nodes (tests/nx/nx_stall.c): every node
+# uses the same collective form, every collective's result is right, every request is counted
+set(stall $<TARGET_FILE:nx_stall>)
+foreach(case np3:one np4:one np4:subset)
+  string(REPLACE ":" ";" case "${case}")
+  list(GET case 0 np)
+  list(GET case 1 who)
+  string(REPLACE "np" "" np_n ${np})
+  delta_add_mpi_test(NAME nx.handlers.collectives_${who}.${np} NP ${np_n} TIMEOUT 60
+                     COMMAND ${stall} collectives ${who})
+  set_tests_properties(nx.handlers.collectives_${who}.${np} PROPERTIES PASS_REGULAR_EXPRESSION
+                       "nx_stall collectives: ${np_n} nodes, handlers on [0-9]+, 16 collectives, [0-9]+ requests counted, 0 failures")
+endforeach()
+# ---- a node that ends while others wait for it (docs/NX.md, "Start and end"): the job ends,
+# non-zero, naming the ended node and the wait; no collective completes without it
+nx_expect_failure(nx.exit.early_gsync 3 30
+  "gsync: node 1 has ended \\(returned from main or called exit\\(0\\)\\) without joining this collective"
+  ${stall} early_gsync)
+nx_expect_failure(nx.exit.early_crecv 3 30
+  "crecvx: waits for a message of type 5 from node 1, which has ended"
+  ${stall} early_crecv)
+# ---- a node that stops making progress: NX_TIMEOUT ends the job naming the wait, and the
+# waiting nodes sleep meanwhile (under a fifth of a core each over a 3 s stall)
+nx_expect_failure(nx.timeout.stop 3 30
+  "node 0: NX_TIMEOUT: crecvx has waited [0-9]+ s for a message of type 5 from node 1, with no message arriving|node 2: NX_TIMEOUT: gsync has waited [0-9]+ s for every node to join it"
+  -x NX_TIMEOUT=2 ${stall} stop)
+nx_expect_failure(nx.timeout.livelock 3 30
+  "NX_TIMEOUT: gsync has waited [0-9]+ s for every node to join it"
+  -x NX_TIMEOUT=2 ${stall} livelock)
+nx_expect_failure(nx.timeout.bad_value 2 30 "nx: NX_TIMEOUT='soon': expected seconds"
+  -x NX_TIMEOUT=soon ${stall} stall 0)
+foreach(mode auto spin)
+  delta_add_mpi_test(NAME nx.wait.stall_cpu_${mode} NP 3 TIMEOUT 60
+                     COMMAND -x NX_WAIT=${mode} ${stall} stall 3)
+  set_tests_properties(nx.wait.stall_cpu_${mode} PROPERTIES
+    PASS_REGULAR_EXPRESSION "node 0 waited [0-9.]+ s in crecvx using [0-9]+% of a core: low"
+    FAIL_REGULAR_EXPRESSION "HIGH")
+endforeach()
+# a job hung with the watchdog off still ends promptly on SIGTERM (ctest's, a batch system's)
+add_test(NAME nx.exit.sigterm
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/ends_after_term.sh 3 10 ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS}
+                 -np 3 -x NX_TIMEOUT=0 ${stall} stop)
+set_tests_properties(nx.exit.sigterm PROPERTIES TIMEOUT 60 LABELS "mpi;bad_use" PROCESSORS 2
+                     PASS_REGULAR_EXPRESSION "ends_after_term: ended within")
 add_test(NAME nx.mesh.good COMMAND ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS} -np 4 ${bad} mesh --mesh 1x4)
 set_tests_properties(nx.mesh.good PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "mesh 1x4" PROCESSORS 2)
 
@@ -186,6 +240,48 @@ if(DELTA_HAVE_SMPI)
                    --frames 2 --res 128 --quiet)
   set_tests_properties(nx.smpi.activity_preload PROPERTIES TIMEOUT 120 LABELS "smpi" PASS_REGULAR_EXPRESSION
     "smpi_activity_preload: on \\(SimGrid 3.32\\); [1-9][0-9]* activities taken out of their actor's list after a test, 0 lists left alone")
+  # a collective while handlers are posted on one node or on every odd node (SMPI used to mix
+  # its blocking and non-blocking collectives there, which SimGrid reports as a deadlock)
+  foreach(np 4 16)
+    foreach(who one subset)
+      add_test(NAME nx.smpi.handlers.collectives_${who}.np${np}
+               COMMAND ${DELTA_SMPIRUN_DELTA} -np ${np} ${smpi_bin}/nx_stall_smpi collectives ${who})
+      set_tests_properties(nx.smpi.handlers.collectives_${who}.np${np} PROPERTIES TIMEOUT 120
+        LABELS "smpi" PASS_REGULAR_EXPRESSION
+        "nx_stall collectives: ${np} nodes, handlers on [0-9]+, 16 collectives, [0-9]+ requests counted, 0 failures")
+    endforeach()
+  endforeach()
+  # a deadlocked simulation ends non-zero (SimGrid 3.32 ends it with 0), each node's NX call named
+  # by the shim and SimGrid's listing summed up by smpirun-delta; a node that returns from main
+  # while the others wait for it in gsync is named too (SimGrid aborts on the send to it)
+  set(sstall ${smpi_bin}/nx_stall_smpi)
+  add_test(NAME nx.smpi.hang.deadlock
+           COMMAND ${NX_EXPECT_FAILURE} "nx: node 1: waits in crecvx for a message of type 5 from node 0"
+                   ${DELTA_SMPIRUN_DELTA} -np 4 ${sstall} deadlock)
+  add_test(NAME nx.smpi.hang.deadlock_summary
+           COMMAND ${NX_EXPECT_FAILURE} "smpirun-delta: the simulation deadlocked: 4 of 4 nodes wait"
+                   ${DELTA_SMPIRUN_DELTA} -np 4 ${sstall} deadlock)
+  add_test(NAME nx.smpi.exit.early_gsync
+           COMMAND ${NX_EXPECT_FAILURE} "nx: node 1: had ended \\(returned from main\\)"
+                   ${DELTA_SMPIRUN_DELTA} -np 4 ${sstall} early_gsync)
+  add_test(NAME nx.smpi.exit.early_crecv
+           COMMAND ${NX_EXPECT_FAILURE} "nx: node 0: waits in crecvx for a message of type 5 from node 1"
+                   ${DELTA_SMPIRUN_DELTA} -np 4 ${sstall} early_crecv)
+  set_tests_properties(nx.smpi.hang.deadlock nx.smpi.hang.deadlock_summary nx.smpi.exit.early_gsync
+                       nx.smpi.exit.early_crecv PROPERTIES TIMEOUT 60 LABELS "smpi;bad_use")
+  # smpirun-delta reads the simulation's stderr for a deadlock report: its stdout stays stdout
+  add_test(NAME nx.smpi.wrapper.stdout
+           COMMAND sh -c "\"$0\" -np 4 \"$1\" 2>/dev/null" ${DELTA_SMPIRUN_DELTA} ${smpi_bin}/nx_period_smpi)
+  set_tests_properties(nx.smpi.wrapper.stdout PROPERTIES TIMEOUT 60 LABELS "smpi"
+                       PASS_REGULAR_EXPRESSION "nx_period: 4 nodes, FORCE_TYPE \\+ mynode\\(\\): 0 wrong")
+  # period code on the simulated Delta (exit(1) there ends the whole simulation)
+  add_test(NAME nx.smpi.period.force_type COMMAND ${DELTA_SMPIRUN_DELTA} -np 4 ${smpi_bin}/nx_period_smpi)
+  set_tests_properties(nx.smpi.period.force_type PROPERTIES TIMEOUT 60 LABELS "smpi"
+                       PASS_REGULAR_EXPRESSION "nx_period: 4 nodes, FORCE_TYPE \\+ mynode\\(\\): 0 wrong")
+  add_test(NAME nx.smpi.period.killproc
+           COMMAND ${NX_EXPECT_FAILURE} "nx: node 1: killproc\\(0, 0\\): that node's process ended"
+                   ${DELTA_SMPIRUN_DELTA} -np 4 ${smpi_bin}/nx_period_smpi killproc)
+  set_tests_properties(nx.smpi.period.killproc PROPERTIES TIMEOUT 60 LABELS "smpi;bad_use")
   # NX_FAULT in the SMPI build (a SIGKILL there ends the whole simulation)
   set(sfault ${smpi_bin}/nx_fault_smpi)
   add_test(NAME nx.smpi.fault.kill
