@@ -4,7 +4,7 @@ if(DELTA_SMPI)
 else()
   set(NX_ENGINE nx_engine_mpi.cpp)
 endif()
-add_library(nx STATIC nx_core.cpp ${NX_ENGINE} nx_collective.cpp logical_mesh.cpp nx_sim.cpp)
+add_library(nx STATIC nx_state.cpp nx_core.cpp ${NX_ENGINE} nx_collective.cpp logical_mesh.cpp nx_sim.cpp)
 target_include_directories(nx PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                               $<INSTALL_INTERFACE:include/delta_compose>)
 # C-like C++: no exceptions or RTTI, so C programs link it without the C++ runtime

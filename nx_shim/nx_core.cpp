@@ -16,28 +16,7 @@
 #include "nx_engine.h"
 #include "nx_fault.h"
 
-int nx_started = 0;
-MPI_Comm nx_comm = MPI_COMM_NULL;
-long nx_me = 0, nx_nodes = 1;
 long msginfo[8];
-NxFault nx_fault;
-
-void nx_fatal(const char* fmt, ...) {
-  char text[512];
-  va_list ap;
-  va_start(ap, fmt);
-  vsnprintf(text, sizeof text, fmt, ap);
-  va_end(ap);
-  fprintf(stderr, "nx: node %ld: %s\n", nx_me, text);
-  fflush(stderr);
-  fflush(stdout);
-#ifdef NX_SMPI
-  exit(1); /* SMPI's MPI_Abort ends the simulation with status 0; exit ends it with 1 */
-#else
-  MPI_Abort(MPI_COMM_WORLD, 1);
-  exit(1);
-#endif
-}
 
 /* ---- start and end ---- */
 

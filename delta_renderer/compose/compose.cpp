@@ -295,58 +295,6 @@ void compose_free(ComposeContext* ctx) {
   memset(ctx, 0, sizeof *ctx);
 }
 
-/* DPFS given a whole sub-image: its remote pixels are the fragments, a scanline per "item". */
-struct WholeImageSource {
-  ComposeContext* ctx;
-  pixel_t* image;
-};
-
-static void whole_image_chunk(void* user, int64_t first, int64_t count, pixel_t* zbuf) {
-  WholeImageSource* src = (WholeImageSource*)user;
-  ComposeContext* ctx = src->ctx;
-  int w = ctx->opt.width;
-  ctx->counters.pixels_scanned += count * w;
-  for (int64_t y = first; y < first + count; y++) {
-    for (int x = 0; x < w; x++) {
-      uint32_t t = (uint32_t)(y * w + x);
-      pixel_t key = src->image[t];
-      if (key == PIXEL_EMPTY) continue;
-      if (ctx->remote_mask[t]) compose_dpfs_emit(ctx, t, key);
-      else zbuf[t] = pixel_min(zbuf[t], key);
-    }
-  }
-}
-
-void compose_frame(ComposeContext* ctx, pixel_t* zbuf) {
-  double prepared_at;
-  compose_frame_split(ctx, zbuf, &prepared_at);
-}
-
-void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at) {
-  compose_counters_clear(&ctx->counters);
-  if (ctx->cost_hook) ctx->cost_hook(ctx->cost_user, COMPOSE_COST_COUNTERS_CLEARED);
-  ctx->audit_epoch += 2;
-  if (ctx->opt.scheme == SCHEME_PPB) compose_ppb_prepare(ctx, zbuf);
-  if (ctx->opt.scheme == SCHEME_DPF || ctx->opt.scheme == SCHEME_DPFL) compose_dpf_prepare(ctx, zbuf);
-  compose_charge(ctx); /* the pre-processing is Rend's (§5) */
-  *prepared_at = dclock();
-  switch (ctx->opt.scheme) {
-    case SCHEME_BS: compose_bs(ctx, zbuf); break;
-    case SCHEME_PP: compose_pp(ctx, zbuf); break;
-    case SCHEME_PPB: compose_ppb(ctx, zbuf); break;
-    case SCHEME_DPF:
-    case SCHEME_DPFL: compose_dpf(ctx, zbuf); break;
-    case SCHEME_DIRECT: compose_direct(ctx, zbuf); break;
-    default: {
-      /* the fragments come from the image itself; its local pixels stay where they are */
-      WholeImageSource src = {ctx, zbuf};
-      double rend_end;
-      compose_dpfs_frame(ctx, zbuf, ctx->opt.height, whole_image_chunk, &src, &rend_end);
-      break;
-    }
-  }
-}
-
 void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels) {
   for (int64_t t = 0; t < pixels; t++) acc[t] = pixel_min(acc[t], subimage[t]);
 }

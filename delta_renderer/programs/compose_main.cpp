@@ -190,6 +190,25 @@ static int plan_inputs(ComposeRunOptions* o, int ranks, int me, char* err, size_
   return 0;
 }
 
+/* This rank's sub-image into depth and rgba (malloc'd). 0, or the status with the message printed. */
+static int load_input(ComposeRunOptions* o, int ranks, int me, float** depth, unsigned char** rgba) {
+  char err[2048];
+  int status = plan_inputs(o, ranks, me, err, sizeof err);
+  if (status == 0) {
+    const int64_t pixels = (int64_t)o->width * o->height;
+    *depth = (float*)malloc(sizeof(float) * (size_t)pixels);
+    *rgba = (unsigned char*)malloc(4 * (size_t)pixels);
+    if (!*depth || !*rgba) {
+      snprintf(err, sizeof err, "out of memory for a %d x %d sub-image", o->width, o->height);
+      status = 1;
+    } else if (subimage_read(o->input, me, o->width, o->height, *depth, *rgba, err, sizeof err) != 0) {
+      status = 2;
+    }
+  }
+  if (status) fprintf(stderr, "delta_compose: rank %d: %s\n", me, err);
+  return status;
+}
+
 static int cmp_double(const void* a, const void* b) {
   const double x = *(const double*)a, y = *(const double*)b;
   return x < y ? -1 : x > y;
@@ -225,6 +244,38 @@ static int write_report(const char* path, const ComposeRunOptions* o, int ranks,
   return safe_output_close(&out, 1, err, errlen);
 }
 
+/* Rank 0, after the last repeat: the line of medians, the picture and the report. 0, or 1. */
+static int write_outputs(const ComposeRunOptions* o, int ranks, int rows, int cols, const DeltaComposeTimes* times,
+                         const unsigned char* picture) {
+  char err[2048];
+  double* v = (double*)malloc(sizeof(double) * 2 * (size_t)o->repeat);
+  double med[4] = {0, 0, 0, 0}; /* prepare, compose, collect, their sum */
+  if (v) {
+    for (int part = 0; part < 4; part++) {
+      for (int k = 0; k < o->repeat; k++) {
+        const DeltaComposeTimes* t = &times[k];
+        v[k] = part == 0 ? t->prepare_s : part == 1 ? t->compose_s : part == 2 ? t->collect_s
+                                                                               : t->prepare_s + t->compose_s + t->collect_s;
+      }
+      med[part] = median(v, o->repeat, v + o->repeat);
+    }
+    free(v);
+  }
+  printf("delta_compose: %s, %d ranks (mesh %d x %d), scheme %s, %d x %d, %d repeats: prepare %.3f ms,"
+         " compose %.3f ms, collect %.3f ms, total %.3f ms per picture (medians of the maximum over ranks%s)\n",
+         o->input, ranks, rows, cols, o->scheme, o->width, o->height, o->repeat, med[0] * 1e3, med[1] * 1e3,
+         med[2] * 1e3, med[3] * 1e3, nx_is_simulated() ? ", simulated" : "");
+  if (o->png[0] && image_write_png(o->png, picture, o->width, o->height, 3, err, sizeof err) != 0) {
+    fprintf(stderr, "delta_compose: %s\n", err);
+    return 1;
+  }
+  if (o->report[0] && write_report(o->report, o, ranks, rows, cols, times, med, err, sizeof err) != 0) {
+    fprintf(stderr, "delta_compose: %s\n", err);
+    return 1;
+  }
+  return 0;
+}
+
 int main(int argc, char** argv) {
   nx_init(&argc, &argv);
   const int ranks = (int)numnodes(), me = (int)mynode();
@@ -252,21 +303,10 @@ int main(int argc, char** argv) {
   }
 
   /* the inputs: every rank its own file; a problem anywhere stops every rank */
-  int status = plan_inputs(&o, ranks, me, err, sizeof err);
-  const int64_t pixels = (int64_t)o.width * o.height;
   float* depth = NULL;
   unsigned char* rgba = NULL;
-  if (status == 0) {
-    depth = (float*)malloc(sizeof(float) * (size_t)pixels);
-    rgba = (unsigned char*)malloc(4 * (size_t)pixels);
-    if (!depth || !rgba) {
-      snprintf(err, sizeof err, "out of memory for a %d x %d sub-image", o.width, o.height);
-      status = 1;
-    } else if (subimage_read(o.input, me, o.width, o.height, depth, rgba, err, sizeof err) != 0) {
-      status = 2;
-    }
-  }
-  if (status) fprintf(stderr, "delta_compose: rank %d: %s\n", me, err);
+  int status = load_input(&o, ranks, me, &depth, &rgba);
+  const int64_t pixels = (int64_t)o.width * o.height;
   const long agreed = agree(status);
   if (agreed) {
     if (!status) fprintf(stderr, "delta_compose: rank %d: another rank's input is bad (its message says why)\n", me);
@@ -308,33 +348,7 @@ int main(int argc, char** argv) {
       printf("repeat %d  prepare %.3f ms  compose %.3f ms  collect %.3f ms\n", k + 1, times[k].prepare_s * 1e3,
              times[k].compose_s * 1e3, times[k].collect_s * 1e3);
   }
-  if (status == 0 && me == 0) {
-    double* v = (double*)malloc(sizeof(double) * 2 * (size_t)o.repeat);
-    double med[4] = {0, 0, 0, 0};
-    if (v) {
-      for (int part = 0; part < 4; part++) {
-        for (int k = 0; k < o.repeat; k++) {
-          const DeltaComposeTimes* t = &times[k];
-          v[k] = part == 0 ? t->prepare_s : part == 1 ? t->compose_s : part == 2 ? t->collect_s
-                                                                                 : t->prepare_s + t->compose_s + t->collect_s;
-        }
-        med[part] = median(v, o.repeat, v + o.repeat);
-      }
-      free(v);
-    }
-    printf("delta_compose: %s, %d ranks (mesh %d x %d), scheme %s, %d x %d, %d repeats: prepare %.3f ms,"
-           " compose %.3f ms, collect %.3f ms, total %.3f ms per picture (medians of the maximum over ranks%s)\n",
-           o.input, ranks, rows, cols, o.scheme, o.width, o.height, o.repeat, med[0] * 1e3, med[1] * 1e3,
-           med[2] * 1e3, med[3] * 1e3, nx_is_simulated() ? ", simulated" : "");
-    if (o.png[0] && image_write_png(o.png, picture, o.width, o.height, 3, err, sizeof err) != 0) {
-      fprintf(stderr, "delta_compose: %s\n", err);
-      status = 1;
-    }
-    if (status == 0 && o.report[0] && write_report(o.report, &o, ranks, rows, cols, times, med, err, sizeof err) != 0) {
-      fprintf(stderr, "delta_compose: %s\n", err);
-      status = 1;
-    }
-  }
+  if (status == 0 && me == 0) status = write_outputs(&o, ranks, rows, cols, times, picture);
   status = (int)agree(status);
   free(times);
   free(picture);

@@ -140,7 +140,7 @@ static int run_sortlast(const RenderOptions* opts, const SortlastOptions* so) {
  * (and before NX starts), so that a typo costs no frames. 0, or -1 with a message. */
 /* An output path writable as safe_output_open will write it (spd_tools/safe_output.h). */
 static int check_output(const char* option, const char* path, char* err, size_t errlen) {
-  char why[1024];
+  char why[900];
   if (safe_output_probe(path, why, sizeof why) == 0) return 0;
   snprintf(err, errlen, "%s: %s", option, why);
   return -1;

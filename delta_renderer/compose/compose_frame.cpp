@@ -1,0 +1,57 @@
+/* compose_frame.cpp: one frame's composition by the context's scheme (compose.h): the counters
+ * cleared, the scheme's pre-processing (Rend's, §5), then the scheme of its own file. The only
+ * file that calls the schemes, so a scheme depends on the contract and the contract on no scheme. */
+#include "compose.h"
+#include "nx.h"
+
+/* DPFS given a whole sub-image: its remote pixels are the fragments, a scanline per "item". */
+struct WholeImageSource {
+  ComposeContext* ctx;
+  pixel_t* image;
+};
+
+static void whole_image_chunk(void* user, int64_t first, int64_t count, pixel_t* zbuf) {
+  WholeImageSource* src = (WholeImageSource*)user;
+  ComposeContext* ctx = src->ctx;
+  int w = ctx->opt.width;
+  ctx->counters.pixels_scanned += count * w;
+  for (int64_t y = first; y < first + count; y++) {
+    for (int x = 0; x < w; x++) {
+      uint32_t t = (uint32_t)(y * w + x);
+      pixel_t key = src->image[t];
+      if (key == PIXEL_EMPTY) continue;
+      if (ctx->remote_mask[t]) compose_dpfs_emit(ctx, t, key);
+      else zbuf[t] = pixel_min(zbuf[t], key);
+    }
+  }
+}
+
+void compose_frame(ComposeContext* ctx, pixel_t* zbuf) {
+  double prepared_at;
+  compose_frame_split(ctx, zbuf, &prepared_at);
+}
+
+void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at) {
+  compose_counters_clear(&ctx->counters);
+  if (ctx->cost_hook) ctx->cost_hook(ctx->cost_user, COMPOSE_COST_COUNTERS_CLEARED);
+  ctx->audit_epoch += 2;
+  if (ctx->opt.scheme == SCHEME_PPB) compose_ppb_prepare(ctx, zbuf);
+  if (ctx->opt.scheme == SCHEME_DPF || ctx->opt.scheme == SCHEME_DPFL) compose_dpf_prepare(ctx, zbuf);
+  compose_charge(ctx); /* the pre-processing is Rend's (§5) */
+  *prepared_at = dclock();
+  switch (ctx->opt.scheme) {
+    case SCHEME_BS: compose_bs(ctx, zbuf); break;
+    case SCHEME_PP: compose_pp(ctx, zbuf); break;
+    case SCHEME_PPB: compose_ppb(ctx, zbuf); break;
+    case SCHEME_DPF:
+    case SCHEME_DPFL: compose_dpf(ctx, zbuf); break;
+    case SCHEME_DIRECT: compose_direct(ctx, zbuf); break;
+    default: {
+      /* the fragments come from the image itself; its local pixels stay where they are */
+      WholeImageSource src = {ctx, zbuf};
+      double rend_end;
+      compose_dpfs_frame(ctx, zbuf, ctx->opt.height, whole_image_chunk, &src, &rend_end);
+      break;
+    }
+  }
+}
