@@ -67,7 +67,7 @@ hard_job(NAME job.bad_tri_truncated NP 4 EXIT 1 ONCE "triangle count 4 needs a f
          COMMAND ${DR} --scene ${HARD_DATA}/truncated.tri --scheme dpf --res 64 --frame 1 --frames 2
                  --png ${JOB_TMP}/trunc.png --report ${JOB_TMP}/trunc.json)
 hard_job(NAME job.bad_tri_empty NP 2 EXIT 1 ONCE "no triangles"
-         REGEX "delta_sortlast: scene 'tetra': no triangles, or a bounding box that is not finite"
+         REGEX "delta_sortlast: [^ ]*/no_triangles.tri: scene 'tetra': no triangles, or a bounding box that is not finite"
          ABSENT ${JOB_TMP}/empty.json
          COMMAND ${SL} --scene ${HARD_DATA}/no_triangles.tri --scheme dpfsl ${SMALL} --report ${JOB_TMP}/empty.json)
 hard_job(NAME job.bad_nff_syntax NP 2 EXIT 1 ONCE "expected a number"
