@@ -9,14 +9,15 @@
 #include <stdlib.h>
 #include <string.h>
 
-static const char* const scheme_names[SCHEME_COUNT] = {"bs", "pp", "ppb", "dpf", "dpfl", "dpfs", "dpfsl", "direct"};
+static const char* const scheme_names[SCHEME_COUNT] = {"bs", "pp", "ppb", "dpf", "dpfl", "dpfs", "dpfsl", "direct",
+                                                     "radixk", "swap23"};
 
 const char* compose_scheme_name(int scheme) {
   return scheme >= 0 && scheme < SCHEME_COUNT ? scheme_names[scheme] : "?";
 }
 
 /* the names above as one line (compose_units checks that the two agree) */
-const char* compose_scheme_list(void) { return "bs, pp, ppb, dpf, dpfl, dpfs, dpfsl, direct"; }
+const char* compose_scheme_list(void) { return "bs, pp, ppb, dpf, dpfl, dpfs, dpfsl, direct, radixk, swap23"; }
 
 int compose_scheme_parse(const char* name) {
   for (int s = 0; s < SCHEME_COUNT; s++)
@@ -28,6 +29,7 @@ int compose_scheme_layout(int scheme) {
   if (scheme == SCHEME_BS) return REGION_HALVING;
   if (scheme == SCHEME_DPFL || scheme == SCHEME_DPFSL) return REGION_INTERLEAVED;
   if (scheme == SCHEME_DIRECT) return REGION_DISPLAY;
+  if (scheme == SCHEME_RADIXK || scheme == SCHEME_SWAP23) return REGION_RADIXK;
   return REGION_COHERENT;
 }
 
@@ -186,6 +188,21 @@ static int init_spans(ComposeContext* ctx) {
   return 0;
 }
 
+/* radixk and swap23: one outgoing piece and two incoming ones, in sparse buffers (a piece is at
+ * most half the screen: every step splits among at least two), and one step's lists. 0, or -1
+ * out of memory. */
+static int init_span_steps(ComposeContext* ctx) {
+  ctx->span_capacity = span_message_capacity(ctx->screen_pixels / 2 + 1);
+  if (ctx->num_nodes == 1) return 0;
+  ctx->span_send = (unsigned char*)sparse_buffer_alloc((size_t)ctx->span_capacity);
+  for (int k = 0; k < 2; k++) ctx->span_recv[k] = (unsigned char*)sparse_buffer_alloc((size_t)ctx->span_capacity);
+  ctx->span_pieces = (SpanPiece*)malloc(2 * (size_t)ctx->num_nodes * sizeof(SpanPiece));
+  ctx->span_slot = (int32_t*)malloc((size_t)ctx->num_nodes * sizeof(int32_t));
+  if (!ctx->span_send || !ctx->span_recv[0] || !ctx->span_recv[1] || !ctx->span_pieces || !ctx->span_slot) return -1;
+  for (int n = 0; n < ctx->num_nodes; n++) ctx->span_slot[n] = -1;
+  return 0;
+}
+
 /* DPFS and DPFSL: the remote mask, the A- and B-type buffer rings and every node's route. 0, or
  * -1 out of memory. */
 static int init_dpfs_buffers(ComposeContext* ctx) {
@@ -254,6 +271,7 @@ int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, 
   if (!failed && (s == SCHEME_DPF || s == SCHEME_DPFL)) failed = init_dpf_queues(ctx) != 0;
   if (!failed && (s == SCHEME_DPFS || s == SCHEME_DPFSL)) failed = init_dpfs_buffers(ctx) != 0;
   if (!failed && s == SCHEME_DIRECT) failed = init_spans(ctx) != 0;
+  if (!failed && (s == SCHEME_RADIXK || s == SCHEME_SWAP23)) failed = init_span_steps(ctx) != 0;
   if (!failed && opt->audit) {
     ctx->audit_stamp = (uint32_t*)calloc((size_t)ctx->screen_pixels, sizeof(uint32_t));
     failed = !ctx->audit_stamp;
@@ -273,6 +291,8 @@ void compose_free(ComposeContext* ctx) {
   free(ctx->ring_nodes);
   sparse_buffer_free(ctx->span_send, (size_t)ctx->span_capacity);
   for (int k = 0; k < 2; k++) sparse_buffer_free(ctx->span_recv[k], (size_t)ctx->span_capacity);
+  free(ctx->span_pieces);
+  free(ctx->span_slot);
   free(ctx->ring_boxes);
   for (int k = 0; k < 2; k++) pmb_free(&ctx->msg_recv[k]);
   sparse_buffer_free(ctx->queue_store, (size_t)ctx->queue_store_bytes);

@@ -1,5 +1,6 @@
 /* compose.h: the contract of the image composition schemes of §4 (BS §4.1, PP §4.2, PPB §4.4,
- * DPF §4.5, DPFL §4.6, DPFS/DPFSL §4.7) on an r x c logical mesh of N = r * c nodes.
+ * DPF §4.5, DPFL §4.6, DPFS/DPFSL §4.7) on an r x c logical mesh of N = r * c nodes, and of the
+ * modern ones beside them (direct send, radix-k, 2-3 swap).
  *
  * Before composition every node holds a full-screen local Z-buffer of pixel_t (pixel.h):
  * width * height keys, PIXEL_EMPTY where it drew nothing. The depth test is the unsigned
@@ -39,6 +40,8 @@ enum ComposeScheme {
   SCHEME_DPFSL,  /* §4.7 DPFS, scanlines interleaved in phase 1 */
   /* beside the paper's: */
   SCHEME_DIRECT, /* direct send of compressed sub-images to node 0 (IceT's DIRECT) */
+  SCHEME_RADIXK, /* radix-k (Peterka et al., SC 2009; IceT's default) */
+  SCHEME_SWAP23, /* 2-3 swap (Yu, Wang, Ma, SC 2008): binary swap for any N */
   SCHEME_COUNT
 };
 
@@ -127,6 +130,12 @@ struct DpfsOutBuffer {
 enum ComposeCostEvent { COMPOSE_COST_CHARGE = 0, COMPOSE_COST_COUNTERS_CLEARED = 1 };
 typedef void (*ComposeCostHook)(void* user, int event);
 
+/* radix-k and 2-3 swap: one piece of a step (span_exchange.h), zbuf[begin, end) to or from node */
+struct SpanPiece {
+  int32_t node;
+  int64_t begin, end;
+};
+
 struct ComposeContext {
   ComposeOptions opt;
   ComposeCostHook cost_hook;    /* installed by the driver after compose_init, or NULL */
@@ -142,7 +151,9 @@ struct ComposeContext {
   long* ring_nodes;             /* PP/PPB: the nodes of the pipeline running (max(rows, cols)) */
   unsigned char* span_send;     /* direct: this node's compressed sub-image (span_image.h) */
   unsigned char* span_recv[2];  /* direct, node 0: two incoming ones */
-  int64_t span_capacity;        /* bytes of each of those */
+  int64_t span_capacity;        /* bytes of each of those (radixk, swap23: of one piece) */
+  SpanPiece* span_pieces;       /* radixk, swap23: one step's sends and receives (2 * num_nodes) */
+  int32_t* span_slot;           /* radixk, swap23: per node, its piece among the step's receives, or -1 */
   BBox* ring_boxes;             /* PPB: the current box of each portion of that pipeline */
   unsigned char* queue_store;   /* DPF: room for every active-pixel queue, sized once */
   int64_t queue_store_bytes;    /* its size (a sparse_buffer) */
@@ -187,6 +198,8 @@ void compose_dpf_prepare(ComposeContext* ctx, const pixel_t* zbuf);
 void compose_dpf(ComposeContext* ctx, pixel_t* zbuf);
 /* The modern schemes (one file each, each naming its source). */
 void compose_direct(ComposeContext* ctx, pixel_t* zbuf);
+void compose_radixk(ComposeContext* ctx, pixel_t* zbuf);
+void compose_swap23(ComposeContext* ctx, pixel_t* zbuf);
 
 /* DPFS/DPFSL (§4.7) overlapped with rendering. The caller's render_chunk renders items
  * [first, first + count) into zbuf, handing every fragment at a remote_mask pixel to

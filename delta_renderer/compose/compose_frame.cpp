@@ -46,6 +46,8 @@ void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at
     case SCHEME_DPF:
     case SCHEME_DPFL: compose_dpf(ctx, zbuf); break;
     case SCHEME_DIRECT: compose_direct(ctx, zbuf); break;
+    case SCHEME_RADIXK: compose_radixk(ctx, zbuf); break;
+    case SCHEME_SWAP23: compose_swap23(ctx, zbuf); break;
     default: {
       /* the fragments come from the image itself; its local pixels stay where they are */
       WholeImageSource src = {ctx, zbuf};

@@ -17,5 +17,7 @@
 #define MSG_GATHER_Y (MSG_COMPOSE_BASE + 8 * 10000L)       /* + sender's row */
 /* blocks 9 and 10 are the frame driver's; the modern schemes from 11 */
 #define MSG_DIRECT (MSG_COMPOSE_BASE + 11 * 10000L)        /* a compressed sub-image to node 0 */
+#define MSG_RADIXK (MSG_COMPOSE_BASE + 12 * 10000L)        /* + round */
+#define MSG_SWAP23 (MSG_COMPOSE_BASE + 13 * 10000L)        /* + depth of the block composed (root 0) */
 
 #endif

@@ -1,4 +1,5 @@
-/* region_map.cpp: the final regions of §4.1 (halving), §4.2 (coherent) and §4.6 (interleaved). */
+/* region_map.cpp: the final regions of §4.1 (halving), §4.2 (coherent) and §4.6 (interleaved), and
+ * those of the modern schemes (display, radix-k's). */
 #include "region_map.h"
 
 #include <stdio.h>
@@ -46,6 +47,11 @@ static void fill_halving(int32_t* owner, int64_t z, int nodes) {
     }
     for (int64_t t = lo; t < hi; t++) owner[t] = n;
   }
+}
+
+static void fill_radixk(int32_t* owner, int64_t z, int nodes) {
+  for (int n = 0; n < nodes; n++)
+    for (int64_t t = region_radixk_begin(n, z, nodes); t < region_radixk_begin(n + 1, z, nodes); t++) owner[t] = n;
 }
 
 /* Runs of each group (group = owner / div) in one pass: count, then fill. */
@@ -135,6 +141,7 @@ int region_map_build(RegionMap* map, int layout, int width, int height, int rows
   if (layout == REGION_COHERENT) fill_coherent(map->owner, z, rows, cols);
   else if (layout == REGION_INTERLEAVED) fill_interleaved(map->owner, width, height, rows, cols);
   else if (layout == REGION_HALVING) fill_halving(map->owner, z, nodes);
+  else if (layout == REGION_RADIXK) fill_radixk(map->owner, z, nodes);
   else memset(map->owner, 0, (size_t)z * sizeof(int32_t)); /* REGION_DISPLAY: all node 0's */
   if (build_runs(map->owner, z, nodes, 1, &map->node_runs, &map->node_sets) != 0 ||
       build_runs(map->owner, z, rows, cols, &map->row_runs, &map->row_sets) != 0) {

@@ -10,6 +10,9 @@
  *  - REGION_HALVING (BS; §4.1): stage s halves the current range, the node whose bit s is 0
  *    keeping the lower half, so node n ends with 1/N of the screen.
  *  - REGION_DISPLAY (direct send, compose_direct.cpp): node 0 owns the whole screen.
+ *  - REGION_RADIXK (radix-k, compose_radixk.cpp; 2-3 swap, compose_swap23.cpp): node n owns the
+ *    n-th of N consecutive parts of the screen's pixel indices, [floor(n Z / N),
+ *    floor((n + 1) Z / N)), whatever the mesh: both schemes split only at those boundaries.
  * Uneven splits use floor(k * P / parts) as the start of part k.
  *
  * Besides the owner of each pixel, the map lists runs [begin, end) of consecutive pixel indices
@@ -25,7 +28,8 @@
 
 #include "pixel.h"
 
-enum RegionLayout { REGION_COHERENT = 0, REGION_INTERLEAVED = 1, REGION_HALVING = 2, REGION_DISPLAY = 3 };
+enum RegionLayout { REGION_COHERENT = 0, REGION_INTERLEAVED = 1, REGION_HALVING = 2, REGION_DISPLAY = 3,
+                    REGION_RADIXK = 4 };
 
 struct PixelRun {
   int32_t begin, end; /* pixel indices, end exclusive */
@@ -51,6 +55,12 @@ struct RegionMap {
 int region_map_build(RegionMap* map, int layout, int width, int height, int rows, int cols,
                      char* err, size_t errlen);
 void region_map_free(RegionMap* map);
+
+/* REGION_RADIXK: the first pixel index of part p of N (p = N: the screen's end), the boundaries
+ * radix-k and 2-3 swap split at (so the schemes and the map agree by construction). */
+static inline int64_t region_radixk_begin(int64_t p, int64_t screen_pixels, int64_t nodes) {
+  return p * screen_pixels / nodes;
+}
 
 static inline const PixelRun* region_node_runs(const RegionMap* m, int node) {
   return m->node_runs + m->node_sets[node].first;

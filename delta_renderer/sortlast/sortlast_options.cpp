@@ -20,8 +20,9 @@ void sortlast_options_default(SortlastOptions* so) {
 void sortlast_usage(FILE* f) {
   fprintf(f,
           "on N nodes (mpirun -np N), the sort-last options (sections 3.1, 4, 5):\n"
-          "  --scheme bs|pp|ppb|dpf|dpfl|dpfs|dpfsl|direct  image composition scheme (default dpfsl;\n"
-          "                        direct: not the paper's, IceT's direct send, for comparison)\n"
+          "  --scheme bs|pp|ppb|dpf|dpfl|dpfs|dpfsl|direct|radixk|swap23  image composition scheme\n"
+          "                        (default dpfsl; direct, radixk, swap23: not the paper's, IceT's direct\n"
+          "                        send, radix-k (SC 2009) and 2-3 swap (SC 2008), for comparison)\n"
           "  --mesh RxC            logical mesh, R * C = N (default: the most square, 16x32 for 512)\n"
           "  --distribute interleave|group|group-interleave  (default group-interleave)\n"
           "  --buffer-bytes N      DPFS/DPFSL A- and B-type buffer size (default %d)\n"

@@ -69,7 +69,7 @@ if(DELTA_HAVE_SMPI)
   endforeach()
   # The modern schemes' contract on all 512 nodes, always (the paper's seven at 512 with
   # DELTA_LONG_TESTS): the quick cases of one scheme.
-  foreach(scheme direct)
+  foreach(scheme direct radixk swap23)
     add_test(NAME compose.smpi.contract.np512.${scheme}
              COMMAND sh ${DELTA_SMPIRUN_DELTA} -np 512
                      ${DELTA_SMPI_BIN_DIR}/tests/compose/compose_contract_smpi --quick ${scheme})
@@ -80,7 +80,7 @@ if(DELTA_HAVE_SMPI)
   # triangles, fewer than two per node), 128 x 128 (32 pixels a node after PP), frames 1 and 2
   # of a 2-frame zoom (the first and the last view), the gathered picture against node 0's
   # one-node render (--check exits 1 on any difference). 5 to 10 s of host CPU each.
-  foreach(scheme bs pp ppb dpf dpfl dpfs dpfsl direct)
+  foreach(scheme bs pp ppb dpf dpfl dpfs dpfsl direct radixk swap23)
     add_test(NAME compose.smpi.check.np512.${scheme}
              COMMAND ${CMAKE_COMMAND} -DEXPECT=zero
                      "-DREGEX=frame  1  check: identical to the one-node render.*frame  2  check: identical to the one-node render"
@@ -116,7 +116,7 @@ if(TARGET delta_sortlast)
   set(SORTLAST $<TARGET_FILE:delta_sortlast>)
   set(EXPECT ${CMAKE_COMMAND})
   set(EXPECT_SCRIPT -P ${COMPOSE_TEST_DIR}/run_expect.cmake)
-  foreach(scheme bs pp ppb dpf dpfl dpfs dpfsl direct)
+  foreach(scheme bs pp ppb dpf dpfl dpfs dpfsl direct radixk swap23)
     set(extra "")
     if(scheme MATCHES "^dpfs")
       set(extra --poll-every 300)

@@ -212,6 +212,21 @@ static void test_schemes(void) {
     CHECK(strcmp(list, compose_scheme_list()) == 0, "compose_scheme_list '%s' lists the table '%s'", compose_scheme_list(), list);
   }
   CHECK(compose_scheme_layout(SCHEME_DIRECT) == REGION_DISPLAY, "direct composes at node 0");
+  CHECK(compose_scheme_layout(SCHEME_RADIXK) == REGION_RADIXK && compose_scheme_layout(SCHEME_SWAP23) == REGION_RADIXK,
+        "radixk and swap23 end with node n's n-th part");
+  {
+    /* REGION_RADIXK: one run per node, [floor(n Z / N), floor((n + 1) Z / N)), whatever the mesh */
+    RegionMap m;
+    char err[256];
+    CHECK(region_map_build(&m, REGION_RADIXK, 37, 29, 7, 1, err, sizeof err) == 0, "radix-k map: %s", err);
+    const int64_t z = 37 * 29;
+    for (int n = 0; n < 7; n++) {
+      const PixelRun* r = region_node_runs(&m, n);
+      CHECK(m.node_sets[n].count == 1 && r[0].begin == n * z / 7 && r[0].end == (n + 1) * z / 7,
+            "radix-k map: node %d owns its n-th part", n);
+    }
+    region_map_free(&m);
+  }
   CHECK(compose_scheme_layout(SCHEME_DPFL) == REGION_INTERLEAVED && compose_scheme_layout(SCHEME_DPFSL) == REGION_INTERLEAVED,
         "the L schemes interleave");
   CHECK(compose_scheme_layout(SCHEME_BS) == REGION_HALVING, "BS halves");

@@ -18,7 +18,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "delta_render --dump-subimages on ${NP} ranks failed (${rc}):\n${out}\n${err}")
 endif()
 file(SHA256 ${OUT}/one-10.png want)
-foreach(scheme bs pp ppb dpf dpfl dpfs dpfsl direct)
+foreach(scheme bs pp ppb dpf dpfl dpfs dpfsl direct radixk swap23)
   execute_process(COMMAND ${MPIEXEC} ${MPIFLAGS} -np ${NP} ${COMPOSE} --input ${OUT}/sub --scheme ${scheme}
                           --png ${OUT}/${scheme}.png --repeat 2 --quiet
                   RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err TIMEOUT 120)

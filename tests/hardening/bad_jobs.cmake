@@ -105,7 +105,7 @@ hard_job(NAME job.res_too_large NP 3 EXIT 2 ONCE "out of range"
          REGEX "delta_sortlast: --res: 4096 out of range \\(64 to 2048\\)"
          COMMAND ${SL} --scene teapot --size-factor 2 --res 4096 --scheme dpf)
 hard_job(NAME job.unknown_scheme NP 2 EXIT 2 ONCE "is not one of"
-         REGEX "delta_sortlast: --scheme: 'bsw' is not one of bs, pp, ppb, dpf, dpfl, dpfs, dpfsl, direct"
+         REGEX "delta_sortlast: --scheme: 'bsw' is not one of bs, pp, ppb, dpf, dpfl, dpfs, dpfsl, direct, radixk, swap23"
          COMMAND ${SL} --scene teapot --scheme bsw ${SMALL})
 hard_job(NAME job.png_without_number NP 2 EXIT 2 ONCE "has no frame number"
          REGEX "delta_render: --png '.*/one.png' has no frame number \\(%d\\) but 2 frames are rendered"

@@ -58,7 +58,7 @@ hard_fail(opt_zoom_tiny 2 "^delta_render: --zoom-start: 1e-310 out of range \\(1
 hard_fail(opt_size_factor_scene 2 "^delta_render: --size-factor 1000: scene teapot takes 2 to 400"
           CMD ${DR} --scene teapot --size-factor 1000)
 # the sort-last options (sortlast_option_hook), through both programs
-hard_fail(opt_scheme 2 "^delta_render: --scheme: 'bsw' is not one of bs, pp, ppb, dpf, dpfl, dpfs, dpfsl, direct"
+hard_fail(opt_scheme 2 "^delta_render: --scheme: 'bsw' is not one of bs, pp, ppb, dpf, dpfl, dpfs, dpfsl, direct, radixk, swap23"
           CMD ${DR} --scene teapot --scheme bsw)
 hard_fail(opt_scheme_missing 2 "^delta_render: --scheme needs a value" CMD ${DR} --scene teapot --scheme)
 hard_fail(opt_distribute 2 "^delta_render: --distribute: 'round-robin' is not one of interleave, group, group-interleave"

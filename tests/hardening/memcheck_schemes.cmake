@@ -17,7 +17,7 @@ endif()
 list(APPEND MC_SUPP ${CMAKE_CURRENT_LIST_DIR}/valgrind_mpi.supp)
 string(REPLACE ";" "|" mc_supp "${MC_SUPP}")
 string(REPLACE ";" "|" mc_launch "${DELTA_MPIEXEC};${DELTA_MPIRUN_FLAGS};-np;2")
-foreach(scheme bs pp ppb dpf dpfl dpfs dpfsl direct)
+foreach(scheme bs pp ppb dpf dpfl dpfs dpfsl direct radixk swap23)
   set(cmd $<TARGET_FILE:delta_sortlast> --scene teapot --size-factor 4 --res 64 --frames 1 --check
           --scheme ${scheme} --report ${MC_TMP}/${scheme}.json --png ${MC_TMP}/${scheme}.png)
   string(REPLACE ";" "|" cmd "${cmd}")
