@@ -21,3 +21,16 @@ hard_job(NAME msg_checks.stray NP 2 EXIT 1 ONCE "a stray message"
 hard_job(NAME msg_checks.count NP 2 EXIT 1 ONCE "do not fill"
          REGEX "compose: node 0: message type 1010001 from node 1: 3 pixels do not fill its 36 bytes"
          COMMAND ${MC} count)
+
+# The same for one step of radix-k and 2-3 swap (span_exchange.h, test_span_checks.cpp).
+add_executable(test_span_checks ${CMAKE_CURRENT_LIST_DIR}/test_span_checks.cpp)
+target_link_libraries(test_span_checks PRIVATE delta_compose)
+set(SC $<TARGET_FILE:test_span_checks>)
+delta_add_mpi_test(NAME hardening.span_checks.ok NP 2 TIMEOUT 60 COMMAND ${SC} ok)
+set_tests_properties(hardening.span_checks.ok PROPERTIES LABELS "hardening;mpi")
+hard_job(NAME span_checks.range NP 2 EXIT 1 ONCE "compose: node 0"
+         REGEX "compose: node 0: message type 1120000 from node 1: span 0 .8 pixels at 16. lies outside .0, 16."
+         COMMAND ${SC} range)
+hard_job(NAME span_checks.sender NP 2 EXIT 1 ONCE "compose: node 0"
+         REGEX "compose: node 0: message type 1120000 from node 1: no piece of this step comes from that node"
+         COMMAND ${SC} sender)
