@@ -29,7 +29,7 @@ ICET = {
     ("tetra", 10, 4): (0.77, "direct"), ("tetra", 20, 4): (1.43, "direct"),
     ("teapot", 10, 4): (0.42, "direct"), ("teapot", 20, 4): (0.85, "direct"),
 }
-ALL_SCHEMES = ["bs", "pp", "ppb", "dpf", "dpfl", "dpfs", "dpfsl", "direct"]
+ALL_SCHEMES = ["bs", "pp", "ppb", "dpf", "dpfl", "dpfs", "dpfsl", "direct", "radixk", "swap23"]
 LINE = re.compile(r"total ([0-9.]+) ms per picture")
 
 
