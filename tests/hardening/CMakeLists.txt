@@ -231,11 +231,15 @@ add_test(NAME hardening.fifo_scene
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/fifo_scene -P ${CMAKE_CURRENT_SOURCE_DIR}/fifo_scene.cmake)
 set_tests_properties(hardening.fifo_scene PROPERTIES TIMEOUT 400 LABELS "hardening;mpi")
 
-# Issue 16, item 10: an NFF file of a million spheres is refused before it is tessellated
+# Issue 16, item 10: an NFF file of a million spheres is refused before it is tessellated.
+# Both this and one_node_low_memory limit the address space (ulimit -v), which AddressSanitizer's
+# shadow memory cannot start under: the sanitizer pass leaves them out.
+if(NOT DELTA_SANITIZE)
 add_test(NAME hardening.nff_amplification
          COMMAND ${CMAKE_COMMAND} -DSPDSTAT=$<TARGET_FILE:spdstat> -DRENDER=$<TARGET_FILE:delta_render>
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/nff_amplification -P ${CMAKE_CURRENT_SOURCE_DIR}/nff_amplification.cmake)
 set_tests_properties(hardening.nff_amplification PROPERTIES TIMEOUT 300 LABELS hardening)
+endif()
 
 # Issue 16, items 9 and 11: a vertex near the float range, control bytes, the file in messages
 find_program(HARD_PYTHON3 NAMES python3)
@@ -251,5 +255,7 @@ endif()
 # Issue 16, item 11: one node out of address space. It started MPI (a singleton, with a server of
 # its own) whose failure printed some 20 lines of ORTE/PMIx text and no word of the program's; one
 # node now never starts MPI, so the program's own message is all there is.
+if(NOT DELTA_SANITIZE) # ulimit -v: see hardening.nff_amplification
 hard_fail(one_node_low_memory 1 "^delta_render: out of memory for a 2048 x 2048 Z-buffer \\(33554432 bytes\\)"
           CMD sh -c "ulimit -v 30000 && exec $<TARGET_FILE:delta_render> --scene tetra --frames 1 --res 2048 --quiet")
+endif()
