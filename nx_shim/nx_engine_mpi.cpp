@@ -513,14 +513,7 @@ static void wait_describe(const Wait* w, char* text, size_t len) {
              w->type, w->bytes);
   } else {
     char type[48], from[48];
-    if (w->typesel == -1)
-      snprintf(type, sizeof type, "any ordinary type");
-    else
-      snprintf(type, sizeof type, "type %ld", w->typesel);
-    if (w->nodesel == -1)
-      snprintf(from, sizeof from, "any node");
-    else
-      snprintf(from, sizeof from, "node %ld", w->nodesel);
+    nx_describe_selectors(w->typesel, w->nodesel, type, sizeof type, from, sizeof from);
     snprintf(text, len, "for a message of %s from %s", type, from);
   }
 }

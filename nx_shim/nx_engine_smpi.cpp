@@ -81,14 +81,7 @@ static void report_waits(const char* headline) {
               n, w->call, w->collectives);
       continue;
     }
-    if (w->typesel == -1)
-      snprintf(type, sizeof type, "any ordinary type");
-    else
-      snprintf(type, sizeof type, "type %ld", w->typesel);
-    if (w->nodesel == -1)
-      snprintf(from, sizeof from, "any node");
-    else
-      snprintf(from, sizeof from, "node %ld", w->nodesel);
+    nx_describe_selectors(w->typesel, w->nodesel, type, sizeof type, from, sizeof from);
     fprintf(stderr, "nx: node %ld: waits in %s for a message of %s from %s\n", n, w->call, type,
             from);
   }

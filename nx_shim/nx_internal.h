@@ -36,6 +36,10 @@ void nx_start(int* argc, char*** argv);
       nx_start(0, 0);                        \
   } while (0)
 
+/* A receive's selectors in words, for the messages about waits: "type 5" or "any ordinary type",
+ * "node 3" or "any node". */
+void nx_describe_selectors(long typesel, long nodesel, char* type, size_t typelen, char* from, size_t fromlen);
+
 /* Prints "nx: node N: <message>" and ends the whole job with status 1. */
 [[noreturn]] void nx_fatal(const char* fmt, ...) __attribute__((format(printf, 1, 2)));
 

@@ -28,3 +28,14 @@ void nx_fatal(const char* fmt, ...) {
   exit(1);
 #endif
 }
+
+void nx_describe_selectors(long typesel, long nodesel, char* type, size_t typelen, char* from, size_t fromlen) {
+  if (typesel == -1)
+    snprintf(type, typelen, "any ordinary type");
+  else
+    snprintf(type, typelen, "type %ld", typesel);
+  if (nodesel == -1)
+    snprintf(from, fromlen, "any node");
+  else
+    snprintf(from, fromlen, "node %ld", nodesel);
+}
