@@ -10,6 +10,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "delta_compose.h"
@@ -222,7 +223,8 @@ static double median(const double* v, int n, double* scratch) {
 }
 
 static int write_report(const char* path, const ComposeRunOptions* o, int ranks, int rows, int cols,
-                        const DeltaComposeTimes* t, const double* med, char* err, size_t errlen) {
+                        const DeltaComposeTimes* t, const double* med, const long* peaks, char* err,
+                        size_t errlen) {
   SafeOutput out;
   if (safe_output_open(&out, path, "w", err, errlen) != 0) return -1;
   FILE* f = out.f;
@@ -240,14 +242,16 @@ static int write_report(const char* path, const ComposeRunOptions* o, int ranks,
     for (int k = 0; k < o->repeat; k++)
       fprintf(f, "    {\"prepare_s\": %.9f, \"compose_s\": %.9f, \"collect_s\": %.9f}%s\n", t[k].prepare_s,
               t[k].compose_s, t[k].collect_s, k + 1 < o->repeat ? "," : "");
-    fprintf(f, "  ]\n}\n");
+    fprintf(f, "  ],\n  \"peak_memory_bytes\": [");
+    for (int n = 0; n < ranks; n++) fprintf(f, "%s%ld", n ? ", " : "", peaks[n]);
+    fprintf(f, "]\n}\n");
   }
   return safe_output_close(&out, 1, err, errlen);
 }
 
 /* Rank 0, after the last repeat: the line of medians, the picture and the report. 0, or 1. */
 static int write_outputs(const ComposeRunOptions* o, int ranks, int rows, int cols, const DeltaComposeTimes* times,
-                         const unsigned char* picture) {
+                         const unsigned char* picture, const long* peaks) {
   char err[2048];
   double* v = (double*)malloc(sizeof(double) * 2 * (size_t)o->repeat);
   double med[4] = {0, 0, 0, 0}; /* prepare, compose, collect, their sum */
@@ -262,15 +266,21 @@ static int write_outputs(const ComposeRunOptions* o, int ranks, int rows, int co
     }
     free(v);
   }
+  long peak_max = 0;
+  for (int n = 0; n < ranks; n++) peak_max = peaks[n] > peak_max ? peaks[n] : peak_max;
+  /* simulated, every rank is a thread of one host process: its peak is all ranks' together */
   printf("delta_compose: %s, %d ranks (mesh %d x %d), scheme %s, %d x %d, %d repeats: prepare %.3f ms,"
-         " compose %.3f ms, collect %.3f ms, total %.3f ms per picture (medians of the maximum over ranks%s)\n",
+         " compose %.3f ms, collect %.3f ms, total %.3f ms per picture (medians of the maximum over ranks%s);"
+         " %s %.1f MiB\n",
          o->input, ranks, rows, cols, o->scheme, o->width, o->height, o->repeat, med[0] * 1e3, med[1] * 1e3,
-         med[2] * 1e3, med[3] * 1e3, nx_is_simulated() ? ", simulated" : "");
+         med[2] * 1e3, med[3] * 1e3, nx_is_simulated() ? ", simulated" : "",
+         nx_is_simulated() ? "peak memory of the simulating process (all ranks)" : "peak memory per rank up to",
+         peak_max / 1048576.0);
   if (o->png[0] && image_write_png(o->png, picture, o->width, o->height, 3, err, sizeof err) != 0) {
     fprintf(stderr, "delta_compose: %s\n", err);
     return 1;
   }
-  if (o->report[0] && write_report(o->report, o, ranks, rows, cols, times, med, err, sizeof err) != 0) {
+  if (o->report[0] && write_report(o->report, o, ranks, rows, cols, times, med, peaks, err, sizeof err) != 0) {
     fprintf(stderr, "delta_compose: %s\n", err);
     return 1;
   }
@@ -349,7 +359,21 @@ int main(int argc, char** argv) {
       printf("repeat %d  prepare %.3f ms  compose %.3f ms  collect %.3f ms\n", k + 1, times[k].prepare_s * 1e3,
              times[k].compose_s * 1e3, times[k].collect_s * 1e3);
   }
-  if (status == 0 && me == 0) status = write_outputs(&o, ranks, rows, cols, times, picture);
+  /* every rank's peak resident memory to rank 0 (a collective: every rank, whatever its status) */
+  struct rusage ru;
+  getrusage(RUSAGE_SELF, &ru);
+  long peak[1] = {(long)ru.ru_maxrss * 1024};
+  long* peaks = (long*)malloc(sizeof(long) * (size_t)ranks);
+  long* plens = (long*)malloc(sizeof(long) * (size_t)ranks);
+  if (!peaks || !plens) {
+    fprintf(stderr, "delta_compose: rank %d: out of memory for the ranks' peaks\n", me);
+    exit(1); /* the job ends: no rank is left waiting */
+  }
+  for (int n = 0; n < ranks; n++) plens[n] = sizeof(long);
+  gcolx(peak, plens, peaks);
+  if (status == 0 && me == 0) status = write_outputs(&o, ranks, rows, cols, times, picture, peaks);
+  free(peaks);
+  free(plens);
   status = (int)agree(status);
   free(times);
   free(picture);
