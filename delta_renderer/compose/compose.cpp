@@ -172,27 +172,11 @@ static int init_dpf_queues(ComposeContext* ctx) {
   return 0;
 }
 
-/* direct: the compressed sub-image to send, or node 0's two incoming ones, in sparse buffers
- * (pages only where a frame writes). 0, or -1 out of memory. */
-static int init_spans(ComposeContext* ctx) {
-  ctx->span_capacity = span_message_capacity(ctx->screen_pixels);
-  if (ctx->num_nodes == 1) return 0;
-  if (ctx->my_node != 0) {
-    ctx->span_send = (unsigned char*)sparse_buffer_alloc((size_t)ctx->span_capacity);
-    return ctx->span_send ? 0 : -1;
-  }
-  for (int k = 0; k < 2; k++) {
-    ctx->span_recv[k] = (unsigned char*)sparse_buffer_alloc((size_t)ctx->span_capacity);
-    if (!ctx->span_recv[k]) return -1;
-  }
-  return 0;
-}
-
-/* radixk and swap23: one outgoing piece and two incoming ones, in sparse buffers (a piece is at
- * most half the screen: every step splits among at least two), and one step's lists. 0, or -1
- * out of memory. */
-static int init_span_steps(ComposeContext* ctx) {
-  ctx->span_capacity = span_message_capacity(ctx->screen_pixels / 2 + 1);
+/* direct, radixk and swap23 (span_exchange.h): one outgoing piece and two incoming ones of up to
+ * piece_pixels pixels, in sparse buffers (pages only where a frame writes: direct's node 0
+ * never sends and its others never receive), and one step's lists. 0, or -1 out of memory. */
+static int init_span_steps(ComposeContext* ctx, int64_t piece_pixels) {
+  ctx->span_capacity = span_message_capacity(piece_pixels);
   if (ctx->num_nodes == 1) return 0;
   ctx->span_send = (unsigned char*)sparse_buffer_alloc((size_t)ctx->span_capacity);
   for (int k = 0; k < 2; k++) ctx->span_recv[k] = (unsigned char*)sparse_buffer_alloc((size_t)ctx->span_capacity);
@@ -270,8 +254,10 @@ int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, 
   int failed = init_portions(ctx) != 0;
   if (!failed && (s == SCHEME_DPF || s == SCHEME_DPFL)) failed = init_dpf_queues(ctx) != 0;
   if (!failed && (s == SCHEME_DPFS || s == SCHEME_DPFSL)) failed = init_dpfs_buffers(ctx) != 0;
-  if (!failed && s == SCHEME_DIRECT) failed = init_spans(ctx) != 0;
-  if (!failed && (s == SCHEME_RADIXK || s == SCHEME_SWAP23)) failed = init_span_steps(ctx) != 0;
+  /* direct's pieces are the whole screen; radix-k's and 2-3 swap's at most half (every step
+   * splits among at least two) */
+  if (!failed && s == SCHEME_DIRECT) failed = init_span_steps(ctx, ctx->screen_pixels) != 0;
+  if (!failed && (s == SCHEME_RADIXK || s == SCHEME_SWAP23)) failed = init_span_steps(ctx, ctx->screen_pixels / 2 + 1) != 0;
   if (!failed && opt->audit) {
     ctx->audit_stamp = (uint32_t*)calloc((size_t)ctx->screen_pixels, sizeof(uint32_t));
     failed = !ctx->audit_stamp;

@@ -149,11 +149,11 @@ struct ComposeContext {
   int64_t portion_capacity;     /* pixels in each of those */
   BBox* part_boxes;             /* PPB: bounding box per final part (num_nodes) */
   long* ring_nodes;             /* PP/PPB: the nodes of the pipeline running (max(rows, cols)) */
-  unsigned char* span_send;     /* direct: this node's compressed sub-image (span_image.h) */
-  unsigned char* span_recv[2];  /* direct, node 0: two incoming ones */
-  int64_t span_capacity;        /* bytes of each of those (radixk, swap23: of one piece) */
-  SpanPiece* span_pieces;       /* radixk, swap23: one step's sends and receives (2 * num_nodes) */
-  int32_t* span_slot;           /* radixk, swap23: per node, its piece among the step's receives, or -1 */
+  unsigned char* span_send;     /* direct, radixk, swap23: one outgoing piece (span_exchange.h) */
+  unsigned char* span_recv[2];  /* the same: two incoming ones */
+  int64_t span_capacity;        /* bytes of each of those */
+  SpanPiece* span_pieces;       /* direct, radixk, swap23: one step's sends and receives (2 * num_nodes) */
+  int32_t* span_slot;           /* direct, radixk, swap23: per node, its piece among the step's receives, or -1 */
   BBox* ring_boxes;             /* PPB: the current box of each portion of that pipeline */
   unsigned char* queue_store;   /* DPF: room for every active-pixel queue, sized once */
   int64_t queue_store_bytes;    /* its size (a sparse_buffer) */

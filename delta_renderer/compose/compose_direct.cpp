@@ -9,38 +9,17 @@
  * suits few nodes and sparse images. */
 #include "compose.h"
 #include "compose_msg_types.h"
-#include "nx.h"
-#include "span_image.h"
+#include "span_exchange.h"
 
 void compose_direct(ComposeContext* ctx, pixel_t* zbuf) {
-  ComposeCounters* c = &ctx->counters;
-  const int64_t z = ctx->screen_pixels;
+  /* one step: every other node sends its whole screen to node 0, node 0 takes one from each */
+  SpanPiece* sends = span_step_sends(ctx);
+  SpanPiece* recvs = span_step_recvs(ctx);
+  int nsends = 0, nrecvs = 0;
   if (ctx->my_node != 0) {
-    int64_t active = 0;
-    const int64_t bytes = span_pack(zbuf, 0, z, ctx->span_send, &active);
-    c->pixels_scanned += z;
-    c->bytes_packed += bytes;
-    compose_charge(ctx); /* the packing, before the message leaves */
-    csend(MSG_DIRECT, ctx->span_send, (long)bytes, 0, 0);
-    c->messages_sent[0]++;
-    c->bytes_sent[0] += bytes;
-    c->pixels_sent[0] += active;
-    return;
+    sends[nsends++] = {0, 0, ctx->screen_pixels};
+  } else {
+    for (int n = 1; n < ctx->num_nodes; n++) recvs[nrecvs++] = {n, 0, ctx->screen_pixels};
   }
-  /* node 0: two receives posted, taken in arrival order, each composited while the other fills */
-  const int others = ctx->num_nodes - 1;
-  long rmid[2] = {-1, -1};
-  for (int k = 0; k < 2 && k < others; k++) rmid[k] = irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity);
-  for (int m = 0; m < others; m++) {
-    const int k = m & 1;
-    msgwait(rmid[k]);
-    const long bytes = infocount(), from = infonode();
-    const int64_t pixels = span_check(ctx->span_recv[k], bytes, 0, z, from, MSG_DIRECT);
-    span_composite(zbuf, ctx->span_recv[k]);
-    c->messages_received[0]++;
-    c->pixels_composed += pixels;
-    c->bytes_unpacked += bytes;
-    compose_charge(ctx); /* this node's composition of that message */
-    rmid[k] = m + 2 < others ? irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity) : -1;
-  }
+  span_exchange(ctx, zbuf, MSG_DIRECT, sends, nsends, recvs, nrecvs);
 }

@@ -1,5 +1,5 @@
-/* span_exchange.h: one step of the modern schemes that split the screen among groups of nodes
- * (radix-k's round, compose_radixk.cpp; 2-3 swap's stage, compose_swap23.cpp): this node sends
+/* span_exchange.h: one step of the modern schemes: direct send's only one (compose_direct.cpp),
+ * radix-k's round (compose_radixk.cpp), 2-3 swap's stage (compose_swap23.cpp): this node sends
  * pieces of its image, each an index range, to some nodes, and takes one piece from each of a
  * known set of nodes, every piece as the runs of its active pixels (span_image.h).
  *
