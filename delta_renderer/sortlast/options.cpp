@@ -48,7 +48,7 @@ void options_usage(FILE* f, const char* program) {
           program, RENDER_MIN_RES, RENDER_MAX_RES);
 }
 
-static int parse_int(const char* option, const char* text, long lo, long hi, int* out, char* err, size_t errlen) {
+int options_parse_int(const char* option, const char* text, long lo, long hi, int* out, char* err, size_t errlen) {
   if (!text) {
     snprintf(err, errlen, "%s needs a value", option);
     return -1;
@@ -84,17 +84,21 @@ static int parse_float(const char* option, const char* text, float* out, char* e
   return 0;
 }
 
-static int copy_path(const char* option, const char* text, char* out, char* err, size_t errlen) {
+int options_copy_text(const char* option, const char* text, char* out, size_t outlen, char* err, size_t errlen) {
   if (!text || !*text) {
     snprintf(err, errlen, "%s needs a value", option);
     return -1;
   }
-  if (strlen(text) >= OPTIONS_PATH_LEN) {
-    snprintf(err, errlen, "%s: value longer than %d characters", option, OPTIONS_PATH_LEN - 1);
+  if (strlen(text) >= outlen) {
+    snprintf(err, errlen, "%s: value longer than %zu characters", option, outlen - 1);
     return -1;
   }
   strcpy(out, text);
   return 0;
+}
+
+static int copy_path(const char* option, const char* text, char* out, char* err, size_t errlen) {
+  return options_copy_text(option, text, out, OPTIONS_PATH_LEN, err, errlen);
 }
 
 int options_png_name(const char* pattern, int frame, char* out, size_t outlen, int* has_number,
@@ -187,20 +191,20 @@ static int parse_view_option(const char* o, const char* v, RenderOptions* opts, 
   if (!strcmp(o, "--scene")) {
     if (copy_path(o, v, opts->scene, err, errlen)) return -1;
   } else if (!strcmp(o, "--size-factor")) {
-    if (parse_int(o, v, 1, 1000, &opts->size_factor, err, errlen)) return -1;
+    if (options_parse_int(o, v, 1, 1000, &opts->size_factor, err, errlen)) return -1;
   } else if (!strcmp(o, "--frames")) {
-    if (parse_int(o, v, 1, 100000, &opts->frames, err, errlen)) return -1;
+    if (options_parse_int(o, v, 1, 100000, &opts->frames, err, errlen)) return -1;
   } else if (!strcmp(o, "--frame")) {
-    if (parse_int(o, v, 1, 100000, &opts->frame_only, err, errlen)) return -1;
+    if (options_parse_int(o, v, 1, 100000, &opts->frame_only, err, errlen)) return -1;
   } else if (!strcmp(o, "--res")) {
-    if (parse_int(o, v, RENDER_MIN_RES, RENDER_MAX_RES, res, err, errlen)) return -1;
+    if (options_parse_int(o, v, RENDER_MIN_RES, RENDER_MAX_RES, res, err, errlen)) return -1;
   } else if (!strcmp(o, "--png")) {
     if (copy_path(o, v, opts->png_pattern, err, errlen)) return -1;
     char name[OPTIONS_PATH_LEN];
     int has_number;
     if (options_png_name(opts->png_pattern, 1, name, sizeof name, &has_number, err, errlen)) return -1;
   } else if (!strcmp(o, "--png-channels")) {
-    if (parse_int(o, v, 3, 4, &opts->png_channels, err, errlen)) return -1;
+    if (options_parse_int(o, v, 3, 4, &opts->png_channels, err, errlen)) return -1;
   } else if (!strcmp(o, "--view-json")) {
     if (copy_path(o, v, opts->view_json, err, errlen)) return -1;
   } else if (!strcmp(o, "--subpixel")) {
@@ -227,7 +231,7 @@ static int parse_view_option(const char* o, const char* v, RenderOptions* opts, 
       opts->settings.lights = 1;
     else if (v && !strcmp(v, "all"))
       opts->settings.lights = RENDER_LIGHTS_ALL;
-    else if (parse_int(o, v, 1, RENDER_MAX_LIGHTS, &opts->settings.lights, err, errlen))
+    else if (options_parse_int(o, v, 1, RENDER_MAX_LIGHTS, &opts->settings.lights, err, errlen))
       return -1;
   } else if (!strcmp(o, "--zoom-start")) {
     if (parse_float(o, v, &opts->settings.zoom_start, err, errlen)) return -1;
@@ -262,7 +266,7 @@ static int parse_trade_option(const char* o, const char* v, RenderOptions* opts,
     tc->accurate = 1;
     used = 1;
   } else if (!strcmp(o, "--subpixel-bits")) {
-    if (parse_int(o, v, 0, 16, &tc->bits, err, errlen)) return -1;
+    if (options_parse_int(o, v, 0, 16, &tc->bits, err, errlen)) return -1;
   } else if (!strcmp(o, "--depth")) {
     tc->depth = parse_choice(o, v, depth_words, 4, "float, 24, 16 or double", err, errlen);
     if (tc->depth < 0) return -1;

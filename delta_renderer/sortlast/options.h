@@ -48,6 +48,12 @@ int options_need_configurable(const RenderSettings* settings);
  * bytes. */
 int options_pixel_layout(const RenderSettings* settings);
 
+/* The value of an integer option within [lo, hi], and of a text option that must fit outlen
+ * bytes: 0, or -1 with the message ("--res: '3x' is not an integer", "--mesh needs a value",
+ * ...). Shared with the sort-last options (sortlast_option_hook). */
+int options_parse_int(const char* option, const char* text, long lo, long hi, int* out, char* err, size_t errlen);
+int options_copy_text(const char* option, const char* text, char* out, size_t outlen, char* err, size_t errlen);
+
 /* Check a --png pattern: at most one integer conversion (%d, %02d, %i, ...) and otherwise only
  * %%. Writes the name for frame into out. 0, or -1 with a message. */
 int options_png_name(const char* pattern, int frame, char* out, size_t outlen, int* has_number,

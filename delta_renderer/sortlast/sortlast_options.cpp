@@ -36,39 +36,15 @@ void sortlast_usage(FILE* f) {
           COMPOSE_DEFAULT_BUFFER_BYTES, COMPOSE_DEFAULT_POLL_EVERY);
 }
 
+/* options.h's parsers, as a hook's count of the arguments used: 2, or -1 */
 static int hook_int(const char* option, const char* value, long lo, long hi, int* out, char* err,
                     size_t errlen) {
-  if (!value) {
-    snprintf(err, errlen, "%s needs a value", option);
-    return -1;
-  }
-  char* end = NULL;
-  errno = 0;
-  long v = strtol(value, &end, 10);
-  if (errno || end == value || *end) {
-    snprintf(err, errlen, "%s: '%s' is not an integer", option, value);
-    return -1;
-  }
-  if (v < lo || v > hi) {
-    snprintf(err, errlen, "%s: %ld out of range (%ld to %ld)", option, v, lo, hi);
-    return -1;
-  }
-  *out = (int)v;
-  return 2;
+  return options_parse_int(option, value, lo, hi, out, err, errlen) == 0 ? 2 : -1;
 }
 
 static int hook_text(const char* option, const char* value, char* out, size_t outlen, char* err,
                      size_t errlen) {
-  if (!value || !*value) {
-    snprintf(err, errlen, "%s needs a value", option);
-    return -1;
-  }
-  if (strlen(value) >= outlen) {
-    snprintf(err, errlen, "%s: value longer than %zu characters", option, outlen - 1);
-    return -1;
-  }
-  strcpy(out, value);
-  return 2;
+  return options_copy_text(option, value, out, outlen, err, errlen) == 0 ? 2 : -1;
 }
 
 int sortlast_option_hook(const char* o, const char* v, void* user, char* err, size_t errlen) {
