@@ -118,7 +118,7 @@ def check_claims(d, claims):
                     *range_verdict(slow, cl["lo"], cl["hi"])))
     dpfl, dpfsl = rates_at(d, "dpfl", 512), rates_at(d, "dpfsl", 512)
     if "teapot" in dpfl and "teapot" in dpfsl:
-        g = (dpfsl["teapot"] / dpfl["teapot"] - 1) * 100
+        g = (1 - dpfl["teapot"] / dpfsl["teapot"]) * 100  # Table 4's (T_old - T_new) / T_old
         out.append(("dpfsl_gain_over_dpfl_512_teapot_pct", "DPFSL about 31% faster than DPFL at 512 (Teapot)",
                     *value_verdict(g, c["dpfsl_gain_over_dpfl_512_teapot_pct"]["value"])))
     both = [s for s in dpfl if s in dpfsl]
@@ -128,7 +128,7 @@ def check_claims(d, claims):
                     *range_verdict([dpfsl[s] - dpfl[s] for s in both], cl["lo"], cl["hi"])))
         cl = c["dpfsl_gain_pct_512"]
         out.append(("dpfsl_gain_pct_512", "DPFSL over DPFL at 512 by 13% to 30%",
-                    *range_verdict([(dpfsl[s] / dpfl[s] - 1) * 100 for s in both], cl["lo"], cl["hi"])))
+                    *range_verdict([(1 - dpfl[s] / dpfsl[s]) * 100 for s in both], cl["lo"], cl["hi"])))
     if "tetra" in dpfl:
         out.append(("tetra_dpfl_512", "Tetra, DPFL, 512: 3.4 M triangles/s", *value_verdict(dpfl["tetra"], 3.4)))
     if "tetra" in dpfsl:

@@ -229,10 +229,11 @@ def find(rows, **key):
 
 
 def gain_pct(old, new):
-    """Rate gain of new over old in percent: T_old / T_new - 1 (the paper's 'performance gain')."""
+    """Gain of new over old in percent as the paper's Table 4 computes it: (T_old - T_new) / T_old
+    (its DPF 1.461 s against DPFS 1.489 s is -1.916%; T_old / T_new - 1 would give -1.88%)."""
     if not old or not new or new["total_s"] <= 0:
         return None
-    return (old["total_s"] / new["total_s"] - 1.0) * 100.0
+    return (old["total_s"] - new["total_s"]) / old["total_s"] * 100.0
 
 
 def cell(v, fmt, width=10):
@@ -354,7 +355,7 @@ def table4(rows, out):
             continue
         nodes = sorted(set(r["nodes"] for r in sub if r["scheme"] in sum(pairs, ())))
         out.append("\nTable 4. The total rendering time (seconds per frame) of DPF against DPFS and "
-                   "DPFL against DPFSL, the \"%s\" scene (gain = T_old / T_new - 1)" % scene)
+                   "DPFL against DPFSL, the \"%s\" scene (gain = (T_old - T_new) / T_old)" % scene)
         head = "%6s" % "nodes"
         for old, new in pairs:
             head += "%10s%10s%9s" % (old.upper(), new.upper(), "gain")

@@ -32,6 +32,18 @@ LOOPBACK_BYTES_PER_S = 25e6
 SOFT_US_PER_B = BETA_US_PER_B - 1e6 / LINK_BYTES_PER_S
 OS_US_PER_B = SOFT_US_PER_B / 2
 OR_US_PER_B = SOFT_US_PER_B / 2
+
+
+def set_link_rate(bytes_per_s):
+    """Another wire rate (bench/delta_fit.py fits it): beta's software part is what the wire
+    leaves of 0.21 us/B, so an idle message still costs alpha + beta L."""
+    global LINK_BYTES_PER_S, LOOPBACK_BYTES_PER_S, SOFT_US_PER_B, OS_US_PER_B, OR_US_PER_B
+    if not 1e6 / BETA_US_PER_B <= bytes_per_s <= 1e9:
+        raise SystemExit("gen_platforms: a link rate of %g B/s is outside %g B/s (all of beta on the wire) "
+                         "to 1 GB/s" % (bytes_per_s, 1e6 / BETA_US_PER_B))
+    LINK_BYTES_PER_S = LOOPBACK_BYTES_PER_S = bytes_per_s
+    SOFT_US_PER_B = max(0.0, BETA_US_PER_B - 1e6 / LINK_BYTES_PER_S)
+    OS_US_PER_B = OR_US_PER_B = SOFT_US_PER_B / 2
 # Per-message software cost: alpha less the latency of a typical route (8 hops), so that
 # neighbours (1 hop) and far corners (46 hops on 16 x 32) both stay within 2 us of alpha.
 TYPICAL_HOPS = 8
@@ -184,7 +196,12 @@ def main():
     ap.add_argument("--out", default=os.path.dirname(os.path.abspath(__file__)))
     ap.add_argument("--order", choices=["xy", "yx"], default="xy")
     ap.add_argument("--mesh", help="only this RxC mesh")
+    ap.add_argument("--link-mbps", type=float,
+                    help="the mesh links' rate in MB/s (default %g; beta's software part is the rest)"
+                         % (LINK_BYTES_PER_S / 1e6))
     args = ap.parse_args()
+    if args.link_mbps is not None:
+        set_link_rate(args.link_mbps * 1e6)
     if args.mesh:
         try:
             rows, cols = (int(v) for v in args.mesh.lower().split("x"))

@@ -48,6 +48,7 @@ void compose_options_default(ComposeOptions* opt) {
   opt->poll_every = COMPOSE_DEFAULT_POLL_EVERY;
   opt->message_bytes = COMPOSE_DEFAULT_MESSAGE_BYTES;
   opt->pixel_layout = PIXEL_WIRE_F32; /* the paper's 12-byte active pixel */
+  opt->bs_exchange = BS_EXCHANGE_BOTH;  /* a compositor's BS; the paper's renderer asks for ORDERED */
 }
 
 void compose_counters_clear(ComposeCounters* c) { memset(c, 0, sizeof *c); }
@@ -66,6 +67,7 @@ void compose_counters_add(ComposeCounters* t, const ComposeCounters* p) {
   }
   t->polls += p->polls;
   t->pixels_scanned += p->pixels_scanned;
+  t->pixels_queued += p->pixels_queued;
   t->pixels_converted += p->pixels_converted;
 }
 

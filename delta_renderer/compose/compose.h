@@ -69,7 +69,14 @@ struct ComposeOptions {
   int pixel_layout;     /* DPF/DPFL/DPFS/DPFSL: PixelWireLayout of an active pixel (pixel.h); the
                            compact ones need the keys of a quantised depth (--depth 24 / 16) and
                            at most 2^24 pixels */
+  int bs_exchange;      /* BS: BS_EXCHANGE_BOTH (the default here) or BS_EXCHANGE_ORDERED (the
+                           sort-last renderer's default, the paper's) */
 };
+
+/* How a BS pair swaps its halves (compose_bs.cpp). ORDERED: one direction at a time, the lower
+ * node first (the blocking csend/crecv exchange of the paper's time, which its BS timings show:
+ * docs/SIMULATED_DELTA.md); BOTH: both halves in flight at once, as a modern BS does. */
+enum BsExchange { BS_EXCHANGE_ORDERED = 0, BS_EXCHANGE_BOTH = 1 };
 
 void compose_options_default(ComposeOptions* opt);
 
@@ -92,6 +99,8 @@ struct ComposeCounters {
                                      DPF's active-pixel queues) */
   int64_t pixels_converted;       /* pixels packed into or read out of a compact layout (the
                                      quantised depth's integer to and from the key's float) */
+  int64_t pixels_queued;          /* active pixels put into their owners' queues or boxes from the
+                                     renderer's active list, without a scan (§4.4, §4.5) */
 };
 
 void compose_counters_clear(ComposeCounters* c);
@@ -125,9 +134,10 @@ struct DpfsOutBuffer {
  * COMPOSE_COST_CHARGE where time must have passed before the next NX call (after they compose or
  * pack, before a message leaves or a wait starts), so that the counts gained since the last call
  * are charged at the right simulated moment; compose_frame_split calls it with
- * COMPOSE_COST_COUNTERS_CLEARED when it clears the counters. NULL on real runs: the composition
+ * COMPOSE_COST_COUNTERS_CLEARED when it clears the counters, and COMPOSE_COST_PREPARED where Rend
+ * ends (the pre-processing done; DPFS: the last triangle drawn). NULL on real runs: the composition
  * knows nothing of any cost model. */
-enum ComposeCostEvent { COMPOSE_COST_CHARGE = 0, COMPOSE_COST_COUNTERS_CLEARED = 1 };
+enum ComposeCostEvent { COMPOSE_COST_CHARGE = 0, COMPOSE_COST_COUNTERS_CLEARED = 1, COMPOSE_COST_PREPARED = 2 };
 typedef void (*ComposeCostHook)(void* user, int event);
 
 /* radix-k and 2-3 swap: one piece of a step (span_exchange.h), zbuf[begin, end) to or from node */

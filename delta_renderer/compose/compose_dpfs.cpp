@@ -9,7 +9,8 @@
  * unpacked into the B-type buffers; a B-type message's are all Z-buffered. Then the three loops
  * of the §4.7 pseudo-code: flush the A-type buffers (last-message flag) in DPF's phase-1 order,
  * take A-type messages until all r - 1 last ones came, flush the B-type buffers in phase-2
- * order, take B-type messages until all c - 1 last ones came.
+ * order, take B-type messages until all c - 1 last ones came, and the pseudo-code's closing
+ * "synchronize" (gsync), so a frame ends on every node together.
  *
  * No wait can deadlock: NX completes a send whether or not its receiver has posted a receive
  * (DESIGN.md, nx_shim), as long as the receiver is inside some NX call, and every wait here is
@@ -82,6 +83,7 @@ PIXEL_WIRE_INLINE void dpfs_place(ComposeContext* ctx, int kind, const unsigned 
     } else if (kind == DPFS_RECV_A && ctx->dpfs_route_phase[owner] == 1) { /* this row: on along x */
       DpfsOutBuffer* o = ctx->dpfs_route[owner];
       pmb_append(&o->buf[o->fill], t, key);
+      c->pixels_queued++;
       c->bytes_packed += pb;
       c->pixels_converted += layout != PIXEL_WIRE_F32;
       if (pmb_full(&o->buf[o->fill])) dpfs_send(ctx, o, 1, 0);
@@ -120,6 +122,7 @@ void compose_dpfs_emit(ComposeContext* ctx, uint32_t t, pixel_t key) {
   const int owner = ctx->map.owner[t];
   ComposeCounters* c = &ctx->counters;
   c->active_pixels++;
+  c->pixels_queued++; /* into its owner's buffer as it is drawn, as DPF's queues (§4.5) */
   DpfsOutBuffer* o = ctx->dpfs_route[owner];
   PixelMsgBuffer* b = &o->buf[o->fill];
   if (b->layout == PIXEL_WIRE_F32) {
@@ -163,6 +166,7 @@ void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
   }
   compose_charge(ctx); /* the last polls */
   *rend_end = dclock();
+  if (ctx->cost_hook) ctx->cost_hook(ctx->cost_user, COMPOSE_COST_PREPARED);
 
   /* flush the A-type buffers in the order of DPF's phase 1; second loop: until every last
    * A-type message is in (B-type ones that come meanwhile are taken too) */
@@ -187,4 +191,5 @@ void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
     while (k != i && ctx->dpfs_out_a[k].in_flight > 0) dpfs_wait_oldest(ctx, &ctx->dpfs_out_a[k]);
   for (int k = 0; k < c; k++)
     while (k != jc && ctx->dpfs_out_b[k].in_flight > 0) dpfs_wait_oldest(ctx, &ctx->dpfs_out_b[k]);
+  gsync(); /* §4.7's last line: "synchronize; make sure all processors finish this frame" */
 }

@@ -39,6 +39,8 @@ void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at
   if (ctx->opt.scheme == SCHEME_DPF || ctx->opt.scheme == SCHEME_DPFL) compose_dpf_prepare(ctx, zbuf);
   compose_charge(ctx); /* the pre-processing is Rend's (§5) */
   *prepared_at = dclock();
+  if (ctx->cost_hook && !compose_scheme_overlaps_rendering(ctx->opt.scheme))
+    ctx->cost_hook(ctx->cost_user, COMPOSE_COST_PREPARED);
   switch (ctx->opt.scheme) {
     case SCHEME_BS: compose_bs(ctx, zbuf); break;
     case SCHEME_PP: compose_pp(ctx, zbuf); break;

@@ -176,6 +176,7 @@ struct RenderStats {
                                  rejected (off screen) and no-pixel triangles are never lit */
   double area_sum;            /* screen area in pixels of the triangles reaching scan conversion */
   int64_t area_count;         /* how many triangles area_sum adds up */
+  int64_t pixels_cleared;     /* Z-buffer pixels reset for this frame (step 9; the frame driver's) */
 };
 
 void render_stats_clear(RenderStats* stats);

@@ -27,6 +27,7 @@
 #ifndef DELTA_SIM_COST_H
 #define DELTA_SIM_COST_H
 
+#include <stddef.h>
 #include <stdint.h>
 
 #include "compose.h"
@@ -34,25 +35,45 @@
 
 #define I860_HZ 40.0e6 /* the Delta's i860 XR clock */
 
-/* The two calibrated factors: the i860 cycles of the weights below are multiplied by them. */
-struct SimCostScales {
-  double triangle; /* per-triangle work (steps 1-5 and the scan-conversion setup) */
-  double fragment; /* per-fragment work (steps 6-7: interpolation, depth test, write) */
+/* The model's free constants. Each has a physical meaning and a plausible range (bench/delta_fit.py
+ * holds the ranges and their sources; docs/SIMULATED_DELTA.md, "The fitted constants"); the
+ * committed values are sim_cost_calibration.h, fitted by bench/delta_fit.py on the training cells
+ * only. gamma (0.58 us per composed pixel) is the paper's own measurement and is not among them. */
+struct SimCostModel {
+  double triangle;        /* factor on the per-triangle cycles below (steps 1-5, scan set-up) */
+  double fragment;        /* factor on the per-fragment cycles (steps 6-7) */
+  double clear_s;         /* per Z-buffer pixel cleared for the next frame (step 9) */
+  double queue_s;         /* per active pixel put into its owner's queue or box (§4.4, §4.5) */
+  double scan_s;          /* per pixel inspected where no active list exists (a finished image) */
+  double copy_s_per_byte; /* per byte copied into or out of a message buffer */
+  double poll_s;          /* per msgdone poll (§5: about 2 us on the Delta) */
+  double message_s;       /* per message sent or taken: the scheme's own handling (buffer
+                             management, headers, the broken pipeline), beyond NX's alpha */
+  double convert_s;       /* per pixel put into or read out of a compact layout (--depth 24/16) */
 };
 
 /* The committed calibration (sim_cost_calibration.h). */
-void sim_cost_calibrated(SimCostScales* scales);
+void sim_cost_calibrated(SimCostModel* model);
+/* name=value[,name=value...] over model's fields (the names above); 0, or -1 with a message. */
+int sim_cost_parse(const char* text, SimCostModel* model, char* err, size_t errlen);
+/* "name=value,..." of every field, for reports. */
+void sim_cost_format(const SimCostModel* model, char* out, size_t outlen);
 
 /* i860 cycles of rendering the counts in d with `lights` lights, before the factors. */
 void sim_cost_render_cycles(const RenderStats* d, int lights, double* triangle_cycles, double* fragment_cycles);
-double sim_cost_render_seconds(const RenderStats* d, int lights, const SimCostScales* scales);
-/* Seconds of the composition work in d (no factor: the paper's gamma and stated constants). */
-double sim_cost_compose_seconds(const ComposeCounters* d);
+double sim_cost_render_seconds(const RenderStats* d, int lights, const SimCostModel* model);
+/* Seconds of the composition work in d. */
+double sim_cost_compose_seconds(const ComposeCounters* d, const SimCostModel* model);
+
+/* What each constant of SimCostModel multiplies, in SimCostModel's order (the per-triangle and
+ * per-fragment cycles divided by the clock, so that every quantity times its constant is seconds). */
+#define SIM_COST_QUANTITIES 9
+extern const char* const sim_cost_quantity_names[SIM_COST_QUANTITIES];
 
 struct SimCharge {
   int active;                    /* nx_is_simulated(); 0: every call returns at once */
   int lights;
-  SimCostScales scales;
+  SimCostModel model;
   const RenderStats* render;     /* counts the frame keeps adding to, or NULL */
   const ComposeCounters* compose;
   RenderStats render_seen;       /* what was charged already */
@@ -60,14 +81,19 @@ struct SimCharge {
   /* this frame so far */
   double render_s, compose_s;
   double triangle_cycles, fragment_cycles;
+  double quantity[SIM_COST_QUANTITIES];      /* this frame so far */
+  double quantity_rend[SIM_COST_QUANTITIES]; /* at the end of Rend (sim_charge_mark) */
+  double rend_compose_s;                     /* compose_s at the end of Rend */
 };
 
-void sim_charge_init(SimCharge* s, const SimCostScales* scales);
+void sim_charge_init(SimCharge* s, const SimCostModel* model);
 /* A new frame: render and compose are the counts to follow (either may be NULL); what they hold
  * now is taken as already charged. */
 void sim_charge_frame(SimCharge* s, const RenderStats* render, const ComposeCounters* compose, int lights);
 /* compose's counters were cleared (compose_frame_split does at its start). */
 void sim_charge_compose_cleared(SimCharge* s);
+/* Rend ends here: quantity_rend takes the frame's quantities so far. */
+void sim_charge_mark(SimCharge* s);
 /* Charges the counts gained since the last call to this node's simulated clock. */
 void sim_charge(SimCharge* s);
 /* The composition's cost hook (compose.h's ComposeCostHook); user is the SimCharge. */

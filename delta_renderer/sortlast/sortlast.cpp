@@ -99,7 +99,7 @@ struct SortlastRun {
   NodeFrameRecord* my_records; /* this node's, until the run ends */
   double* frame_max;           /* per frame: Rend, Comp, Total, gather, the maxima over nodes */
   double sum[4];
-  SimCostScales scales;
+  SimCostModel model;
   SimCharge sim;
   int png_pending;             /* node 0: picture holds the last frame's PNG, not yet written */
   uint8_t background[3];       /* the scene's, as the gathered picture's bytes */
@@ -142,6 +142,7 @@ static int run_plan(SortlastRun* r) {
   copt.cols = (int)r->mesh.columns;
   copt.buffer_bytes = so->buffer_bytes;
   copt.poll_every = so->poll_every;
+  copt.bs_exchange = so->bs_exchange;
   copt.pixel_layout = options_pixel_layout(&ropts->settings); /* the depth it renders */
   if (compose_init(&r->ctx, &copt, r->nodes, r->me, r->err, sizeof r->err) != 0) {
     if (r->me == 0) fprintf(stderr, "%s: %s\n", r->program, r->err);
@@ -253,13 +254,13 @@ static int run_allocate(SortlastRun* r) {
 /* The simulated Delta's clock: computation charged from counts (sim_cost.h); the composition
  * reaches it through its cost hook, which real runs leave NULL. */
 static void run_install_cost_model(SortlastRun* r) {
+  sim_cost_calibrated(&r->model);
   if (r->so->cost_scales[0] > 0) {
-    r->scales.triangle = r->so->cost_scales[0];
-    r->scales.fragment = r->so->cost_scales[1];
-  } else {
-    sim_cost_calibrated(&r->scales);
+    r->model.triangle = r->so->cost_scales[0];
+    r->model.fragment = r->so->cost_scales[1];
   }
-  sim_charge_init(&r->sim, &r->scales);
+  if (r->so->sim_cost[0]) sim_cost_parse(r->so->sim_cost, &r->model, r->err, sizeof r->err); /* checked when parsed */
+  sim_charge_init(&r->sim, &r->model);
   if (r->sim.active) {
     r->ctx.cost_hook = sim_charge_compose_hook;
     r->ctx.cost_user = &r->sim;
@@ -334,6 +335,8 @@ static void frame_record(SortlastRun* r, int f, double rend, double comp, double
   rec.render = *stats;
   rec.charged_render_s = r->sim.render_s;
   rec.charged_compose_s = r->sim.compose_s;
+  memcpy(rec.quantity_rend, r->sim.quantity_rend, sizeof rec.quantity_rend);
+  memcpy(rec.quantity, r->sim.quantity, sizeof rec.quantity);
   rec.triangle_cycles = r->sim.triangle_cycles;
   rec.fragment_cycles = r->sim.fragment_cycles;
   r->my_records[f - r->first] = rec;
@@ -394,17 +397,24 @@ static int frame_node0_output(SortlastRun* r, int f, const double* fm, const uin
 static int run_frame(SortlastRun* r, int f, int carried_failure) {
   frame_setup(&r->local, f, r->ropts->frames, &r->settings, &r->setup, r->err, sizeof r->err);
   int frame_failed = 0;
-  zbuf_clear(&r->zbuf);
   RenderStats stats;
   render_stats_clear(&stats);
   compose_counters_clear(&r->ctx.counters);
   sim_charge_frame(&r->sim, &stats, &r->ctx.counters, r->setup.num_lights);
   if (any_failed(carried_failure)) return -1;
   double rend, comp;
-  r->ctx.counters.active_pixels = frame_render_compose(r, &stats, dclock(), &rend, &comp);
+  /* step 9 of the previous frame, done as this one starts: Rend's, and charged with it */
+  double t0 = dclock();
+  zbuf_clear(&r->zbuf);
+  stats.pixels_cleared += (int64_t)r->settings.width * r->settings.height;
+  r->ctx.counters.active_pixels = frame_render_compose(r, &stats, t0, &rend, &comp);
   /* the maximum over nodes; as a reduction it also brings every node to the gather together */
   double m[3] = {rend, comp, rend + comp}, work[3];
   gdhigh(m, 3, work);
+  /* §5 divides the total into Rend and Comp: Comp is what the slowest node's frame adds to the
+   * slowest renderer (a node's own comp, which includes its wait for the others, stays in the
+   * report's per-node records) */
+  m[1] = m[2] - m[0];
   double g0 = dclock();
   const uint8_t* gathered = gather_to_node0(&r->gather, &r->ctx.map, r->me, r->zbuf.pixels, r->background);
   double g = dclock() - g0, gmax[1] = {g}, gwork[1];
@@ -451,7 +461,7 @@ static int run_summary(SortlastRun* r, const long* peaks) {
   s.rate = s.avg_total > 0 ? (double)r->dstats.total_triangles / s.avg_total : 0.0;
   s.simulated = r->sim.active;
   s.lights = r->setup.num_lights;
-  s.scales = r->scales;
+  s.model = r->model;
   long peak_max = 0;
   for (int n = 0; n < r->nodes; n++) peak_max = peaks[n] > peak_max ? peaks[n] : peak_max;
   /* simulated, every node is a thread of one host process: its peak is all nodes' together */

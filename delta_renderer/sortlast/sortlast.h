@@ -18,11 +18,14 @@ struct SortlastOptions {
   int distribute;           /* --distribute (default group-interleave) */
   int buffer_bytes;         /* --buffer-bytes (4096) */
   int poll_every;           /* --poll-every (30) */
+  int bs_exchange;          /* --bs-exchange ordered|both (BsExchange, compose.h; default ordered) */
   int check;                /* --check: node 0 renders each frame alone and compares */
   char report[OPTIONS_PATH_LEN];    /* --report FILE.json */
   char dump_dir[OPTIONS_PATH_LEN];  /* --dump-subimages DIR */
   double cost_scales[2];    /* --cost-scales T,F: the cost model's two factors (sim_cost.h);
                                0,0 = the committed calibration. For the calibration tool. */
+  char sim_cost[512];       /* --sim-cost name=value,...: constants of the cost model instead of
+                               the committed ones (bench/delta_fit.py); "" = none */
   int any_given;            /* one of these options appeared */
 };
 

@@ -1,6 +1,7 @@
 /* sortlast_options.cpp: the sort-last renderer's own command-line options (sortlast.h), parsed
  * through options.h's hook for the options the one-node renderer does not know. */
 #include "sortlast.h"
+#include "sim_cost.h"
 
 #include <errno.h>
 #include <stdio.h>
@@ -15,6 +16,7 @@ void sortlast_options_default(SortlastOptions* so) {
   so->distribute = DIST_GROUP_INTERLEAVE;
   so->buffer_bytes = COMPOSE_DEFAULT_BUFFER_BYTES;
   so->poll_every = COMPOSE_DEFAULT_POLL_EVERY;
+  so->bs_exchange = BS_EXCHANGE_ORDERED; /* the paper's BS (compose_bs.cpp) */
 }
 
 void sortlast_usage(FILE* f) {
@@ -27,12 +29,17 @@ void sortlast_usage(FILE* f) {
           "  --distribute interleave|group|group-interleave  (default group-interleave)\n"
           "  --buffer-bytes N      DPFS/DPFSL A- and B-type buffer size (default %d)\n"
           "  --poll-every N        DPFS/DPFSL: check for messages every N triangles (default %d)\n"
+          "  --bs-exchange ordered|both  BS: swap a pair's halves one direction at a time, the lower\n"
+          "                        node first (ordered, the default: the paper's BS), or both at once\n"
           "  --report FILE.json    per frame and node: Rend, Comp, messages, bytes, pixels\n"
           "  --check               render each frame on node 0 alone too; exit 1 on any difference\n"
           "  --dump-subimages DIR  each node's Z-buffer before composition as DIR/rank-NNN.zc\n"
           "  --cost-scales T,F     simulated Delta only: the i860 cost model's per-triangle and\n"
           "                        per-fragment factors instead of the calibrated ones\n"
-          "                        (bench/calibrate_i860.py; docs/COST_MODEL.md)\n",
+          "                        (bench/calibrate_i860.py; docs/COST_MODEL.md)\n"
+          "  --sim-cost N=V,...    simulated Delta only: any of the cost model's constants (triangle,\n"
+          "                        fragment, clear_s, queue_s, scan_s, copy_s_per_byte, poll_s,\n"
+          "                        message_s, convert_s) instead of the fitted ones (bench/delta_fit.py)\n",
           COMPOSE_DEFAULT_BUFFER_BYTES, COMPOSE_DEFAULT_POLL_EVERY);
 }
 
@@ -78,6 +85,13 @@ int sortlast_option_hook(const char* o, const char* v, void* user, char* err, si
     used = hook_int(o, v, COMPOSE_MIN_BUFFER_BYTES, COMPOSE_MAX_BUFFER_BYTES, &so->buffer_bytes, err, errlen);
   } else if (strcmp(o, "--poll-every") == 0) {
     used = hook_int(o, v, 1, 1000000000L, &so->poll_every, err, errlen);
+  } else if (strcmp(o, "--bs-exchange") == 0) {
+    if (!v || (strcmp(v, "ordered") != 0 && strcmp(v, "both") != 0)) {
+      snprintf(err, errlen, "--bs-exchange: '%s' is not one of ordered, both", v ? v : "");
+      return -1;
+    }
+    so->bs_exchange = strcmp(v, "both") == 0 ? BS_EXCHANGE_BOTH : BS_EXCHANGE_ORDERED;
+    used = 2;
   } else if (strcmp(o, "--report") == 0) {
     used = hook_text(o, v, so->report, sizeof so->report, err, errlen);
   } else if (strcmp(o, "--dump-subimages") == 0) {
@@ -105,6 +119,15 @@ int sortlast_option_hook(const char* o, const char* v, void* user, char* err, si
     so->cost_scales[0] = t;
     so->cost_scales[1] = f;
     used = 2;
+  } else if (strcmp(o, "--sim-cost") == 0) {
+    SimCostModel probe;
+    sim_cost_calibrated(&probe);
+    if (!v) {
+      snprintf(err, errlen, "--sim-cost needs a value (name=value,...)");
+      return -1;
+    }
+    if (sim_cost_parse(v, &probe, err, errlen) != 0) return -1;
+    used = hook_text(o, v, so->sim_cost, sizeof so->sim_cost, err, errlen);
   } else if (strcmp(o, "--check") == 0) {
     so->check = 1;
     used = 1;

@@ -25,12 +25,12 @@ static void json_counters(FILE* f, const ComposeCounters* c) {
   fprintf(f,
           "\"active_pixels\": %lld, \"pixels_composed\": %lld, \"bytes_packed\": %lld, \"bytes_unpacked\": %lld, "
           "\"messages_sent\": [%lld, %lld], \"bytes_sent\": [%lld, %lld], \"pixels_sent\": [%lld, %lld], "
-          "\"messages_received\": [%lld, %lld], \"polls\": %lld, \"pixels_scanned\": %lld",
+          "\"messages_received\": [%lld, %lld], \"polls\": %lld, \"pixels_scanned\": %lld, \"pixels_queued\": %lld",
           (long long)c->active_pixels, (long long)c->pixels_composed, (long long)c->bytes_packed,
           (long long)c->bytes_unpacked, (long long)c->messages_sent[0], (long long)c->messages_sent[1],
           (long long)c->bytes_sent[0], (long long)c->bytes_sent[1], (long long)c->pixels_sent[0],
           (long long)c->pixels_sent[1], (long long)c->messages_received[0], (long long)c->messages_received[1],
-          (long long)c->polls, (long long)c->pixels_scanned);
+          (long long)c->polls, (long long)c->pixels_scanned, (long long)c->pixels_queued);
 }
 
 /* The rendering counts the cost model charges (sim_cost.cpp), and what it charged. */
@@ -38,14 +38,22 @@ static void json_render_and_charges(FILE* f, const NodeFrameRecord* r) {
   const RenderStats* s = &r->render;
   fprintf(f,
           ", \"render\": {\"triangles_in\": %lld, \"culled\": %lld, \"rejected\": %lld, \"clipped\": %lld,"
-          " \"subpixel_discarded\": %lld, \"fragments\": %lld, \"fragments_written\": %lld, \"fragments_emitted\": %lld}",
+          " \"subpixel_discarded\": %lld, \"fragments\": %lld, \"fragments_written\": %lld, \"fragments_emitted\": %lld,"
+          " \"pixels_cleared\": %lld}",
           (long long)s->triangles_in, (long long)s->culled, (long long)s->rejected, (long long)s->clipped,
           (long long)s->subpixel_discarded, (long long)s->fragments, (long long)s->fragments_written,
-          (long long)s->fragments_emitted);
+          (long long)s->fragments_emitted, (long long)s->pixels_cleared);
   fprintf(f,
           ", \"charged\": {\"render_s\": %.9f, \"compose_s\": %.9f, \"triangle_cycles\": %.1f,"
           " \"fragment_cycles\": %.1f}",
           r->charged_render_s, r->charged_compose_s, r->triangle_cycles, r->fragment_cycles);
+  if (r->charged_render_s > 0 || r->charged_compose_s > 0) {
+    fprintf(f, ", \"quantities\": {\"rend\": [");
+    for (int k = 0; k < SIM_COST_QUANTITIES; k++) fprintf(f, "%s%.10g", k ? ", " : "", r->quantity_rend[k]);
+    fprintf(f, "], \"frame\": [");
+    for (int k = 0; k < SIM_COST_QUANTITIES; k++) fprintf(f, "%s%.10g", k ? ", " : "", r->quantity[k]);
+    fprintf(f, "]}");
+  }
 }
 
 int write_report(const char* path, const RunSummary* s, const double* frame_max,
@@ -61,13 +69,19 @@ int write_report(const char* path, const RunSummary* s, const double* frame_max,
              " \"buffer_bytes\": %d, \"poll_every\": %d,\n",
           compose_scheme_name(s->scheme), distribute_mode_name(s->distribute), s->width, s->height,
           s->buffer_bytes, s->poll_every);
-  if (s->simulated)
+  char constants[512];
+  sim_cost_format(&s->model, constants, sizeof constants);
+  if (s->simulated) {
     fprintf(f, "  \"clock\": \"simulated\", \"clock_note\": \"every *_s figure and the rate are the simulated Delta's"
                " (SMPI network model plus the i860 cost model charged from the counts; distribution_s excepted, host)\",\n"
-               "  \"cost_model\": {\"triangle_scale\": %.9g, \"fragment_scale\": %.9g, \"hz\": %.0f, \"lights\": %d},\n",
-            s->scales.triangle, s->scales.fragment, I860_HZ, s->lights);
-  else
+               "  \"cost_model\": {\"triangle_scale\": %.9g, \"fragment_scale\": %.9g, \"hz\": %.0f, \"lights\": %d,\n"
+               "    \"constants\": \"%s\",\n    \"quantities\": [",
+            s->model.triangle, s->model.fragment, I860_HZ, s->lights, constants);
+    for (int k = 0; k < SIM_COST_QUANTITIES; k++) fprintf(f, "%s\"%s\"", k ? ", " : "", sim_cost_quantity_names[k]);
+    fprintf(f, "]},\n");
+  } else {
     fprintf(f, "  \"clock\": \"host\", \"clock_note\": \"times measured on this machine; nothing charged\",\n");
+  }
   fprintf(f, "  \"frames\": [\n");
   for (int k = 0; k < s->frames; k++) {
     const double* m = frame_max + 4 * k;

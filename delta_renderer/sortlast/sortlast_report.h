@@ -19,6 +19,8 @@ struct NodeFrameRecord {
   RenderStats render;
   /* the simulated Delta's charges (sim_cost.h), 0 under a real MPI */
   double charged_render_s, charged_compose_s, triangle_cycles, fragment_cycles;
+  /* what each constant multiplied (sim_cost.h's quantities): by the end of Rend, and in all */
+  double quantity_rend[SIM_COST_QUANTITIES], quantity[SIM_COST_QUANTITIES];
 };
 
 struct RunSummary {
@@ -28,7 +30,7 @@ struct RunSummary {
   int first, frames;
   double avg_rend, avg_comp, avg_total, avg_gather, distribution_s, rate;
   int simulated, lights;
-  SimCostScales scales;
+  SimCostModel model;
 };
 
 /* Peak resident memory of this process so far, in bytes. */
