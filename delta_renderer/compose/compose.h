@@ -134,10 +134,17 @@ struct DpfsOutBuffer {
  * COMPOSE_COST_CHARGE where time must have passed before the next NX call (after they compose or
  * pack, before a message leaves or a wait starts), so that the counts gained since the last call
  * are charged at the right simulated moment; compose_frame_split calls it with
- * COMPOSE_COST_COUNTERS_CLEARED when it clears the counters, and COMPOSE_COST_PREPARED where Rend
- * ends (the pre-processing done; DPFS: the last triangle drawn). NULL on real runs: the composition
+ * COMPOSE_COST_COUNTERS_CLEARED when it clears the counters, COMPOSE_COST_PREPARED where Rend
+ * ends, and DPFS, whose Rend is its chunks of rendering, COMPOSE_COST_CHUNK_BEGIN and _END around
+ * each. NULL on real runs: the composition
  * knows nothing of any cost model. */
-enum ComposeCostEvent { COMPOSE_COST_CHARGE = 0, COMPOSE_COST_COUNTERS_CLEARED = 1, COMPOSE_COST_PREPARED = 2 };
+enum ComposeCostEvent {
+  COMPOSE_COST_CHARGE = 0,
+  COMPOSE_COST_COUNTERS_CLEARED = 1,
+  COMPOSE_COST_PREPARED = 2,    /* Rend ends (the pre-processing done) */
+  COMPOSE_COST_CHUNK_BEGIN = 3, /* DPFS: a chunk of rendering (Rend's) begins ... */
+  COMPOSE_COST_CHUNK_END = 4    /* ... and ends */
+};
 typedef void (*ComposeCostHook)(void* user, int event);
 
 /* radix-k and 2-3 swap: one piece of a step (span_exchange.h), zbuf[begin, end) to or from node */
@@ -215,11 +222,13 @@ void compose_swap23(ComposeContext* ctx, pixel_t* zbuf);
  * [first, first + count) into zbuf, handing every fragment at a remote_mask pixel to
  * compose_dpfs_emit(ctx, pixel_index, key) instead of keeping it. compose_dpfs_frame calls it
  * every poll_every items and checks for messages in between (the first while loop), then runs
- * the second and third loops. *rend_end gets dclock() at the end of the first loop. The caller
- * clears ctx->counters first (compose_counters_clear). */
+ * the second and third loops. *render_seconds gets the time spent in render_chunk (and in
+ * sending the buffers it filled): §5's "exact rendering time and pre-processing for
+ * composition", the message handling between chunks being composition's. The caller clears
+ * ctx->counters first (compose_counters_clear). */
 typedef void (*ComposeRenderChunk)(void* user, int64_t first, int64_t count, pixel_t* zbuf);
 void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
-                        ComposeRenderChunk render_chunk, void* user, double* rend_end);
+                        ComposeRenderChunk render_chunk, void* user, double* render_seconds);
 void compose_dpfs_emit(ComposeContext* ctx, uint32_t pixel_index, pixel_t key);
 
 static inline void compose_charge(ComposeContext* ctx) {

@@ -136,7 +136,7 @@ void compose_dpfs_emit(ComposeContext* ctx, uint32_t t, pixel_t key) {
 }
 
 void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
-                        ComposeRenderChunk render_chunk, void* user, double* rend_end) {
+                        ComposeRenderChunk render_chunk, void* user, double* render_seconds) {
   const int r = ctx->opt.rows, c = ctx->opt.cols;
   const int i = ctx->my_row, jc = ctx->my_col;
   ctx->dpfs.zbuf = zbuf;
@@ -154,10 +154,15 @@ void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
 
   /* first loop: render, forwarding remote fragments, checking for messages in between */
   const int64_t n = ctx->opt.poll_every;
+  double rendering = 0;
   for (int64_t first = 0; first < num_items; first += n) {
     int64_t count = num_items - first < n ? num_items - first : n;
+    if (ctx->cost_hook) ctx->cost_hook(ctx->cost_user, COMPOSE_COST_CHUNK_BEGIN);
+    double began = dclock();
     render_chunk(user, first, count, zbuf);
     compose_charge(ctx); /* the chunk's rendering (and its packing) */
+    rendering += dclock() - began;
+    if (ctx->cost_hook) ctx->cost_hook(ctx->cost_user, COMPOSE_COST_CHUNK_END);
     /* one msgdone per check, A and B in turn: a call that finds nothing costs a trip through
      * the message layer's progress engine */
     int kind = (int)(ctx->counters.polls++ & 1);
@@ -165,8 +170,7 @@ void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
     while (ctx->dpfs.rmid[kind] >= 0 && msgdone(ctx->dpfs.rmid[kind])) dpfs_take(ctx, kind);
   }
   compose_charge(ctx); /* the last polls */
-  *rend_end = dclock();
-  if (ctx->cost_hook) ctx->cost_hook(ctx->cost_user, COMPOSE_COST_PREPARED);
+  *render_seconds = rendering;
 
   /* flush the A-type buffers in the order of DPF's phase 1; second loop: until every last
    * A-type message is in (B-type ones that come meanwhile are taken too) */

@@ -53,8 +53,8 @@ void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at
     default: {
       /* the fragments come from the image itself; its local pixels stay where they are */
       WholeImageSource src = {ctx, zbuf};
-      double rend_end;
-      compose_dpfs_frame(ctx, zbuf, ctx->opt.height, whole_image_chunk, &src, &rend_end);
+      double rendering;
+      compose_dpfs_frame(ctx, zbuf, ctx->opt.height, whole_image_chunk, &src, &rendering);
       break;
     }
   }

@@ -161,6 +161,7 @@ void sim_charge_frame(SimCharge* s, const RenderStats* render, const ComposeCoun
   s->render_s = s->compose_s = s->triangle_cycles = s->fragment_cycles = s->rend_compose_s = 0;
   memset(s->quantity, 0, sizeof s->quantity);
   memset(s->quantity_rend, 0, sizeof s->quantity_rend);
+  s->chunked = 0;
   if (render) s->render_seen = *render;
   else memset(&s->render_seen, 0, sizeof s->render_seen);
   if (compose) s->compose_seen = *compose;
@@ -230,12 +231,24 @@ void sim_charge_mark(SimCharge* s) {
   s->rend_compose_s = s->compose_s;
 }
 
+void sim_charge_chunk(SimCharge* s, int begin) {
+  sim_charge(s);
+  if (begin) {
+    if (!s->chunked) sim_charge_mark(s);
+    s->chunked = 1;
+    memcpy(s->chunk_start, s->quantity, sizeof s->quantity);
+  } else {
+    for (int k = 0; k < SIM_COST_QUANTITIES; k++) s->quantity_rend[k] += s->quantity[k] - s->chunk_start[k];
+  }
+}
+
 void sim_charge_compose_hook(void* user, int event) {
   SimCharge* s = (SimCharge*)user;
-  if (event == COMPOSE_COST_COUNTERS_CLEARED) {
-    sim_charge_compose_cleared(s);
-  } else {
-    sim_charge(s);
-    if (event == COMPOSE_COST_PREPARED) sim_charge_mark(s);
+  switch (event) {
+    case COMPOSE_COST_COUNTERS_CLEARED: sim_charge_compose_cleared(s); break;
+    case COMPOSE_COST_PREPARED: sim_charge(s); sim_charge_mark(s); break;
+    case COMPOSE_COST_CHUNK_BEGIN: sim_charge_chunk(s, 1); break;
+    case COMPOSE_COST_CHUNK_END: sim_charge_chunk(s, 0); break;
+    default: sim_charge(s); break;
   }
 }

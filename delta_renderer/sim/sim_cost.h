@@ -84,6 +84,8 @@ struct SimCharge {
   double quantity[SIM_COST_QUANTITIES];      /* this frame so far */
   double quantity_rend[SIM_COST_QUANTITIES]; /* at the end of Rend (sim_charge_mark) */
   double rend_compose_s;                     /* compose_s at the end of Rend */
+  double chunk_start[SIM_COST_QUANTITIES];   /* DPFS: quantity when its chunk began */
+  int chunked;                               /* DPFS: a chunk began this frame */
 };
 
 void sim_charge_init(SimCharge* s, const SimCostModel* model);
@@ -94,6 +96,9 @@ void sim_charge_frame(SimCharge* s, const RenderStats* render, const ComposeCoun
 void sim_charge_compose_cleared(SimCharge* s);
 /* Rend ends here: quantity_rend takes the frame's quantities so far. */
 void sim_charge_mark(SimCharge* s);
+/* DPFS: a chunk of Rend begins or ends; quantity_rend gains what was charged before the first
+ * chunk (the clear) and inside each. */
+void sim_charge_chunk(SimCharge* s, int begin);
 /* Charges the counts gained since the last call to this node's simulated clock. */
 void sim_charge(SimCharge* s);
 /* The composition's cost hook (compose.h's ComposeCostHook); user is the SimCharge. */

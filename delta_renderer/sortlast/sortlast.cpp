@@ -281,11 +281,12 @@ static int64_t frame_render_compose(SortlastRun* r, RenderStats* stats, double t
     u.sink.user = ctx;
     u.stats = stats;
     compose_counters_clear(&ctx->counters);
-    double t1;
-    compose_dpfs_frame(ctx, r->zbuf.pixels, r->local.num_triangles, render_chunk, &u, &t1);
+    double rendering, started = dclock();
+    compose_dpfs_frame(ctx, r->zbuf.pixels, r->local.num_triangles, render_chunk, &u, &rendering);
     double t2 = dclock();
-    *rend = t1 - t0;
-    *comp = t2 - t1;
+    /* Rend: the clear and the chunks of rendering; the messages taken between them are Comp's */
+    *rend = (started - t0) + rendering;
+    *comp = (t2 - t0) - *rend;
     return ctx->counters.active_pixels;
   }
   render_triangles(&r->setup, r->local.tris, (long)r->local.num_triangles, &r->zbuf, NULL, stats);
