@@ -11,12 +11,12 @@ How it fits (docs/SIMULATED_DELTA.md, "The fitted constants"):
      settings; Tree PP on 16) on the simulated Delta at a point: the compute constants given to
      the renderer with --sim-cost and the mesh's link rate with DELTA_LINK_MBPS. Each report
      holds, per frame and node, Rend, Comp and what every constant multiplied (the quantities).
-  2. `basis` turns those reports into the fit's basis (a JSON file): per run and frame the nodes
-     that can be the slowest, with their times and quantities at the point. A constant c moves a
-     node's Rend by (c - c0) x its quantity before Rend's end, and its frame time by (c - c0) x
-     its frame's quantity; a cell is the mean over frames of the maximum over nodes. That is the
-     model linearised at the point: exact for Rend, and for Total exact but for what one node's
-     extra work makes others wait.
+  2. `basis` turns those reports into the fit's basis (a JSON file): per run and frame the mean
+     over nodes of Rend, Total and the quantities at the point (and the nodes that can be the
+     slowest). A constant c moves a node's Rend by (c - c0) x its quantity before Rend's end, and
+     its frame time by (c - c0) x its frame's quantity; a cell is the mean over frames of the mean
+     over nodes, as the renderer reports it. That is the model linearised at the point: exact for
+     Rend, and for Total exact but for what one node's extra work makes others wait.
   3. `fit` minimises the squared relative errors of every training cell over the box of the
      ranges (coordinate descent with golden sections, from the point), for each link rate that
      has a basis, and keeps the best; `--write` puts the constants into sim_cost_calibration.h.
@@ -186,10 +186,14 @@ def basis_of_sweep(out, cells):
                 q = n.get("quantities") or {"rend": [0] * len(names), "frame": [0] * len(names)}
                 nodes.append((n["rend_s"], n["rend_s"] + n["comp_s"], [q["rend"][i] for i in idx],
                               [q["frame"][i] for i in idx]))
+            k = float(len(nodes))
+            mean_rend = (sum(x[0] for x in nodes) / k, [sum(x[2][i] for x in nodes) / k for i in range(len(idx))])
+            mean_total = (sum(x[1] for x in nodes) / k, [sum(x[3][i] for x in nodes) / k for i in range(len(idx))])
             by_rend = sorted(nodes, key=lambda x: -x[0])[:TOP_NODES]
             by_total = sorted(nodes, key=lambda x: -x[1])[:TOP_NODES]
             frames.append({"rend": [(x[0], x[2]) for x in by_rend], "total": [(x[1], x[3]) for x in by_total],
-                           "rend_max": fr["rend_s"], "total_max": fr["total_s"]})
+                           "rend_max": fr["rend_s"], "total_max": fr["total_s"],
+                           "rend_mean": mean_rend, "total_mean": mean_total})
         runs[run_key(*run)] = frames
     return {"point": pt["point"], "link_mbps": pt["link_mbps"], "runs": runs}
 
@@ -199,9 +203,20 @@ QUANTITY_NAMES = ["triangle_cycles_over_hz", "fragment_cycles_over_hz", "pixels_
                   "pixels_scanned", "bytes_copied", "polls", "messages"]
 
 
+STAT = "mean"  # Rend and Total as the renderer reports them: the mean over nodes ("max": the slowest)
+
+
 def run_figures(frames, delta):
-    """Rend and Total (mean over frames of the maxima) with the constants moved by delta."""
+    """Rend and Total (mean over frames of the mean, or the maximum, over nodes) with the constants
+    moved by delta."""
     rs = ts = 0.0
+    if STAT == "mean":
+        for fr in frames:
+            v, qs = fr["rend_mean"]
+            rs += v + sum(d * q for d, q in zip(delta, qs))
+            v, qs = fr["total_mean"]
+            ts += v + sum(d * q for d, q in zip(delta, qs))
+        return rs / len(frames), ts / len(frames)
     for fr in frames:
         rs += max(v + sum(d * q for d, q in zip(delta, qs)) for v, qs in fr["rend"])
         ts += max(v + sum(d * q for d, q in zip(delta, qs)) for v, qs in fr["total"])
@@ -460,7 +475,12 @@ def main(argv=None):
     ap.add_argument("--write", action="store_true", help="fit, iterate: write sim_cost_calibration.h")
     ap.add_argument("--work", default="out/delta-fit", help="iterate: the folder of its sweeps")
     ap.add_argument("--rounds", type=int, default=2, help="iterate: sweep-and-fit rounds (default %(default)s)")
+    ap.add_argument("--stat", choices=["mean", "max"], default="mean",
+                    help="a cell's Rend and Total over nodes: the mean (the renderer's figures, default) or "
+                         "the slowest node's")
     a = ap.parse_args(argv)
+    global STAT
+    STAT = a.stat
     cells = load_train(a.train)
     if a.what == "sweep":
         if not a.dir:

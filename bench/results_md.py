@@ -190,6 +190,61 @@ def check_claims(d, claims):
     return out
 
 
+def training_section(d, train_path, loo_path):
+    """The training cells against the sweep (Teapot), the leave-one-row-out errors and the fitted
+    constants with their ranges (bench/delta_fit.py)."""
+    sys.path.insert(0, os.path.join(ROOT, "bench"))
+    import delta_fit
+    cells = delta_fit.load_train(train_path)
+    figs = {}
+    for r in d["rows"]:
+        if r.get("distribute", "group-interleave") == "group-interleave":
+            figs[(r["scene"], r["scheme"], r["nodes"])] = r
+    vals = []
+    for c in cells:
+        w = c[4]
+        if w[0] == "gain":
+            o, n = figs.get((w[1], w[2], w[4])), figs.get((w[1], w[3], w[4]))
+            vals.append(None if not o or not n else (o["total_s"] - n["total_s"]) / o["total_s"] * 100)
+        else:
+            r = figs.get((w[1], w[2], w[3]))
+            vals.append(None if not r else r["%s_s" % w[0]])
+    ok, n, tot_ok, tot_n = delta_fit.summary(cells, vals)
+    out = ["## The training set: the fit's cells against the sweep", "",
+           "The simulated Delta's free constants are fitted on the training cells only "
+           "(`bench/paper_train.json`: Tables 1, 4 and 6 of the paper, Teapot, and the Tree cell of the first "
+           "calibration) by `bench/delta_fit.py` (docs/SIMULATED_DELTA.md, \"The fitted constants\"). Below, each "
+           "cell against this sweep's figure. A time's error is relative; a Table 4 gain is compared as the "
+           "ratio T_new / T_old = 1 - gain it stands for. Table 1 is taken as Teapot's BS and PP Comp. "
+           "**%d of %d cells within 20%% (%.0f%%), %d of %d Totals within 15%%.** A `*` marks a cell outside 20%%."
+           % (ok, n, 100.0 * ok / n, tot_ok, tot_n), ""]
+    import io
+    buf = io.StringIO()
+    delta_fit.print_table(cells, vals, f=buf, markdown=True)
+    out += buf.getvalue().rstrip().split("\n")[:-2] + [""]
+    if loo_path and os.path.exists(loo_path):
+        with open(loo_path) as f:
+            loo = json.load(f)
+        out += ["### Leave one row out", "",
+                "Each training row refitted without it (on the fit's basis, the model linearised at the fitted "
+                "point: `python3 bench/delta_fit.py loo --basis bench/delta_fit_basis.json`), then predicted:", "",
+                "| row left out | median error | worst | within 20% |", "|---|---|---|---|"]
+        for x in loo:
+            out.append("| %s | %.1f%% | %.1f%% | %d of %d |" % (x["row"], 100 * x["median"], 100 * x["worst"],
+                                                              x["inside"], x["cells"]))
+        out.append("")
+    point, link = delta_fit.committed_point()
+    out += ["### The fitted constants", "",
+            "| constant | fitted | range | meaning and source of the range |", "|---|---|---|---|"]
+    for name, lo, hi, why in delta_fit.RANGES:
+        edge = " (its bound)" if point[name] in (lo, hi) else ""
+        out.append("| `%s` | %.4g%s | %.4g .. %.4g | %s |" % (name, point[name], edge, lo, hi, why))
+    out.append("| link rate | %g MB/s | %g .. %g MB/s | %s |" % (link, min(delta_fit.LINK_RATES),
+                                                               max(delta_fit.LINK_RATES), delta_fit.LINK_SOURCE))
+    out.append("")
+    return out
+
+
 def claims_section(d, claims, notes):
     lines = ["| claim (paper) | id | simulated | verdict | why, where not |", "|---|---|---|---|---|"]
     rows = check_claims(d, claims)
@@ -213,6 +268,10 @@ def main():
     ap.add_argument("--preamble", default=os.path.join(ROOT, "bench", "results_preamble.md"),
                     help="hand-written text put first (how the sweep was run, on what machine)")
     ap.add_argument("--out", default=os.path.join(ROOT, "docs", "RESULTS.md"))
+    ap.add_argument("--train", default=os.path.join(ROOT, "bench", "paper_train.json"),
+                    help="the training cells (default %(default)s)")
+    ap.add_argument("--loo", default=os.path.join(ROOT, "bench", "delta_fit_loo.json"),
+                    help="delta_fit.py loo's errors (default %(default)s)")
     a = ap.parse_args()
     claims = json.load(open(a.claims))
     notes = json.load(open(a.notes)) if os.path.exists(a.notes) else {}
@@ -226,6 +285,7 @@ def main():
            "Rule: a figure within %d%% of the paper's value or range counts as reproduced; a range that only "
            "overlaps is 'partly'. Verdicts are computed by `bench/results_md.py` from the sweep; the reasons are "
            "people's (`bench/results_notes.json`). Summary: %s." % (WIDEN * 100, summary), ""] + lines + [""]
+    md += training_section(delta, a.train, a.loo)
     md += ["## The simulated Delta (16 x 32 mesh, SimGrid SMPI)", "", "```", delta["text"].rstrip(), "```", ""]
     figs = sorted(f for f in os.listdir(a.delta) if f.startswith("fig") and f.endswith(".png"))
     if figs:

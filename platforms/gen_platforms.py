@@ -24,7 +24,22 @@ import os
 # The paper's machine constants (§4.3): alpha = 157 us per message, beta = 0.21 us per byte.
 ALPHA_US = 157.0
 BETA_US_PER_B = 0.21
-LINK_BYTES_PER_S = 25e6  # the Delta's mesh channels, about 25 MB/s
+LINK_BYTES_PER_S = 25e6  # the Delta's mesh channels, about 25 MB/s (the fit's below, if any)
+
+
+def fitted_link_rate():
+    """The link rate bench/delta_fit.py fitted (sim_cost_calibration.h), in B/s, or None."""
+    path = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "delta_renderer", "sim",
+                        "sim_cost_calibration.h")
+    try:
+        with open(path) as f:
+            for line in f:
+                parts = line.split()
+                if len(parts) >= 3 and parts[0] == "#define" and parts[1] == "SIM_COST_LINK_MBPS":
+                    return float(parts[2]) * 1e6
+    except OSError:
+        pass
+    return None
 HOP_LATENCY_US = 0.05    # per router hop (wormhole routing: distance barely matters)
 LOOPBACK_BYTES_PER_S = 25e6
 
@@ -202,6 +217,8 @@ def main():
     args = ap.parse_args()
     if args.link_mbps is not None:
         set_link_rate(args.link_mbps * 1e6)
+    elif fitted_link_rate():
+        set_link_rate(fitted_link_rate())
     if args.mesh:
         try:
             rows, cols = (int(v) for v in args.mesh.lower().split("x"))

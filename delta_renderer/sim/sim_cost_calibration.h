@@ -19,4 +19,6 @@
 #define SIM_COST_POLL_S 2.0e-6
 #define SIM_COST_MESSAGE_S 0
 #define SIM_COST_CONVERT_S 0.15e-6
+/* the links of platforms/delta_RxC.xml (platforms/gen_platforms.py reads it) */
+#define SIM_COST_LINK_MBPS 25
 #endif

@@ -97,8 +97,9 @@ struct SortlastRun {
   int want_report;
   NodeFrameRecord* records;    /* node 0: every node's, frame-major (collect_records) */
   NodeFrameRecord* my_records; /* this node's, until the run ends */
-  double* frame_max;           /* per frame: Rend, Comp, Total, gather, the maxima over nodes */
-  double sum[4];
+  double* frame_max;           /* per frame (SORTLAST_FRAME_FIGURES): Rend, Comp, Total as the mean
+                                  over nodes, the gather's maximum, the maxima of Rend and Total */
+  double sum[SORTLAST_FRAME_FIGURES];
   SimCostModel model;
   SimCharge sim;
   int png_pending;             /* node 0: picture holds the last frame's PNG, not yet written */
@@ -241,7 +242,7 @@ static int run_allocate(SortlastRun* r) {
                    ? (NodeFrameRecord*)malloc(sizeof(NodeFrameRecord) * (size_t)frames * nodes)
                    : NULL;
   r->my_records = r->want_report ? (NodeFrameRecord*)calloc((size_t)frames, sizeof(NodeFrameRecord)) : NULL;
-  r->frame_max = (double*)calloc((size_t)frames * 4, sizeof(double));
+  r->frame_max = (double*)calloc((size_t)frames * SORTLAST_FRAME_FIGURES, sizeof(double));
   if ((me == 0 && ropts->png_pattern[0] && !r->picture) || (me == 0 && so->check && !r->reference) ||
       (me == 0 && r->want_report && !r->records) || (r->want_report && !r->my_records) || !r->frame_max) {
     fprintf(stderr, "%s: node %d: out of memory for the run's records\n", r->program, me);
@@ -409,13 +410,14 @@ static int run_frame(SortlastRun* r, int f, int carried_failure) {
   zbuf_clear(&r->zbuf);
   stats.pixels_cleared += (int64_t)r->settings.width * r->settings.height;
   r->ctx.counters.active_pixels = frame_render_compose(r, &stats, t0, &rend, &comp);
-  /* the maximum over nodes; as a reduction it also brings every node to the gather together */
+  /* §5 divides each node's total into Rend and Comp (Total = Rend + Comp in every row of its
+   * tables): the figures are the mean over nodes; the slowest node's Rend and Total go into the
+   * report beside them. As reductions they also bring every node to the gather together. */
   double m[3] = {rend, comp, rend + comp}, work[3];
-  gdhigh(m, 3, work);
-  /* §5 divides the total into Rend and Comp: Comp is what the slowest node's frame adds to the
-   * slowest renderer (a node's own comp, which includes its wait for the others, stays in the
-   * report's per-node records) */
-  m[1] = m[2] - m[0];
+  gdsum(m, 3, work);
+  for (int k = 0; k < 3; k++) m[k] /= r->nodes;
+  double mx[2] = {rend, rend + comp}, mxwork[2];
+  gdhigh(mx, 2, mxwork);
   double g0 = dclock();
   const uint8_t* gathered = gather_to_node0(&r->gather, &r->ctx.map, r->me, r->zbuf.pixels, r->background);
   double g = dclock() - g0, gmax[1] = {g}, gwork[1];
@@ -426,12 +428,14 @@ static int run_frame(SortlastRun* r, int f, int carried_failure) {
                         r->program) != 0)
     frame_failed = 1; /* node 0's: the next frame's start ends the run */
   if (frame_dump_and_stray(r, f)) frame_failed = 1;
-  double* fm = r->frame_max + 4 * (f - r->first);
+  double* fm = r->frame_max + SORTLAST_FRAME_FIGURES * (f - r->first);
   fm[0] = m[0];
   fm[1] = m[1];
   fm[2] = m[2];
   fm[3] = gmax[0];
-  for (int k = 0; k < 4; k++) r->sum[k] += fm[k];
+  fm[4] = mx[0];
+  fm[5] = mx[1];
+  for (int k = 0; k < SORTLAST_FRAME_FIGURES; k++) r->sum[k] += fm[k];
   if (r->want_report) frame_record(r, f, rend, comp, g, &stats);
   if (r->me == 0) frame_failed = frame_node0_output(r, f, fm, gathered, frame_failed);
   return frame_failed;
@@ -458,6 +462,8 @@ static int run_summary(SortlastRun* r, const long* peaks) {
   s.avg_comp = r->sum[1] / r->frames;
   s.avg_total = r->sum[2] / r->frames;
   s.avg_gather = r->sum[3] / r->frames;
+  s.avg_rend_max = r->sum[4] / r->frames;
+  s.avg_total_max = r->sum[5] / r->frames;
   s.distribution_s = r->dstats.seconds;
   s.rate = s.avg_total > 0 ? (double)r->dstats.total_triangles / s.avg_total : 0.0;
   s.simulated = r->sim.active;
@@ -466,10 +472,10 @@ static int run_summary(SortlastRun* r, const long* peaks) {
   long peak_max = 0;
   for (int n = 0; n < r->nodes; n++) peak_max = peaks[n] > peak_max ? peaks[n] : peak_max;
   /* simulated, every node is a thread of one host process: its peak is all nodes' together */
-  printf("summary: %d frames, rend %.3f ms, comp %.3f ms, total %.3f ms, gather %.3f ms per frame (maximum over"
-         " nodes, averaged%s); %.3f M triangles/s; %s %.1f MiB\n",
-         r->frames, s.avg_rend * 1e3, s.avg_comp * 1e3, s.avg_total * 1e3, s.avg_gather * 1e3,
-         r->sim.active ? ", simulated Delta" : "", s.rate / 1e6,
+  printf("summary: %d frames, rend %.3f ms, comp %.3f ms, total %.3f ms per frame (mean over nodes, averaged;"
+         " the slowest node's total %.3f ms), gather %.3f ms (maximum)%s; %.3f M triangles/s; %s %.1f MiB\n",
+         r->frames, s.avg_rend * 1e3, s.avg_comp * 1e3, s.avg_total * 1e3, s.avg_total_max * 1e3,
+         s.avg_gather * 1e3, r->sim.active ? ", simulated Delta" : "", s.rate / 1e6,
          r->sim.active ? "peak memory of the simulating process (all nodes)" : "peak memory per node up to",
          peak_max / 1048576.0);
   if (r->want_report && write_report(so->report, &s, r->frame_max, r->records, peaks, r->err, sizeof r->err) != 0) {

@@ -1,9 +1,11 @@
 /* sortlast.h: the N-node frame driver of the sort-last renderer: §3.1's distribution, then per
  * frame §3.2's rendering of the local share into a full-screen Z-buffer, §4's composition by the
- * chosen scheme and §5's gather to node 0, timed as DESIGN.md's Timing says: Rend (rendering and
- * packing for composition), Comp (the rest until the image is composed), Total, each the
- * maximum over nodes after a gsync'ed frame start, averaged over the frames; the gather and the
- * input timed apart. */
+ * chosen scheme and §5's gather to node 0. A node's frame after a gsync'ed start splits into Rend
+ * (the Z-buffer's clear, rendering and the scheme's pre-processing; DPFS/DPFSL: their chunks of
+ * rendering) and Comp (the rest until its part of the image is composed), Total = Rend + Comp as
+ * in every row of §5's tables; the figures are the mean over nodes, averaged over the frames, with
+ * the slowest node's Rend and Total beside them in the report; the gather and the input timed
+ * apart. */
 #ifndef DELTA_SORTLAST_H
 #define DELTA_SORTLAST_H
 

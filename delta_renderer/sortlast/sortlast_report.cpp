@@ -84,10 +84,10 @@ int write_report(const char* path, const RunSummary* s, const double* frame_max,
   }
   fprintf(f, "  \"frames\": [\n");
   for (int k = 0; k < s->frames; k++) {
-    const double* m = frame_max + 4 * k;
-    fprintf(f, "    {\"frame\": %d, \"rend_s\": %.9f, \"comp_s\": %.9f, \"total_s\": %.9f, \"gather_s\": %.9f,\n"
-               "     \"nodes\": [\n",
-            s->first + k, m[0], m[1], m[2], m[3]);
+    const double* m = frame_max + SORTLAST_FRAME_FIGURES * k;
+    fprintf(f, "    {\"frame\": %d, \"rend_s\": %.9f, \"comp_s\": %.9f, \"total_s\": %.9f, \"gather_s\": %.9f,"
+               " \"rend_max_s\": %.9f, \"total_max_s\": %.9f,\n     \"nodes\": [\n",
+            s->first + k, m[0], m[1], m[2], m[3], m[4], m[5]);
     for (int n = 0; n < s->nodes; n++) {
       const NodeFrameRecord* r = records + (int64_t)k * s->nodes + n;
       fprintf(f, "      {\"node\": %d, \"rend_s\": %.9f, \"comp_s\": %.9f, \"gather_s\": %.9f, \"triangles\": %lld, ",
@@ -98,8 +98,9 @@ int write_report(const char* path, const RunSummary* s, const double* frame_max,
     }
     fprintf(f, "    ]}%s\n", k + 1 < s->frames ? "," : "");
   }
-  fprintf(f, "  ],\n  \"average\": {\"rend_s\": %.9f, \"comp_s\": %.9f, \"total_s\": %.9f, \"gather_s\": %.9f},\n",
-          s->avg_rend, s->avg_comp, s->avg_total, s->avg_gather);
+  fprintf(f, "  ],\n  \"average\": {\"rend_s\": %.9f, \"comp_s\": %.9f, \"total_s\": %.9f, \"gather_s\": %.9f,"
+             " \"rend_max_s\": %.9f, \"total_max_s\": %.9f},\n",
+          s->avg_rend, s->avg_comp, s->avg_total, s->avg_gather, s->avg_rend_max, s->avg_total_max);
   fprintf(f, "  \"rendering_rate_triangles_per_s\": %.1f,\n  \"distribution_s\": %.6f,\n", s->rate, s->distribution_s);
   fprintf(f, "  \"peak_memory_bytes\": [");
   for (int n = 0; n < s->nodes; n++) fprintf(f, "%s%ld", n ? ", " : "", peak[n]);

@@ -29,6 +29,7 @@ struct RunSummary {
   int nodes, rows, cols, scheme, distribute, width, height, buffer_bytes, poll_every;
   int first, frames;
   double avg_rend, avg_comp, avg_total, avg_gather, distribution_s, rate;
+  double avg_rend_max, avg_total_max; /* the slowest node's, averaged over the frames */
   int simulated, lights;
   SimCostModel model;
 };
@@ -36,8 +37,12 @@ struct RunSummary {
 /* Peak resident memory of this process so far, in bytes. */
 int64_t peak_memory_bytes(void);
 
+/* Per frame: Rend, Comp and Total as the mean over nodes, the gather's maximum, and the maxima
+ * over nodes of Rend and of Total. */
+#define SORTLAST_FRAME_FIGURES 6
+
 /* Node 0: the report as JSON, via a temporary renamed into place. frame_max holds per frame the
- * maxima over nodes of Rend, Comp, Total and the gather; records are frame-major
+ * SORTLAST_FRAME_FIGURES above; records are frame-major
  * (records[frame * nodes + node]); peak is per node. 0, or -1 with a message. */
 int write_report(const char* path, const RunSummary* s, const double* frame_max,
                  const NodeFrameRecord* records, const long* peak, char* err, size_t errlen);

@@ -50,13 +50,14 @@ endif()
 # Table 1: BS comp 0.5; PP comp (0.2 teapot + 0.4 tetra) / 2 = 0.3; equation (1) on 2 x 2 at
 # 512 x 512 with alpha 157 us, beta 0.21 us/B, gamma 0.58 us: (157e-6 + 8 * 131072 * 0.21e-6 +
 # 131072 * 0.58e-6) + (157e-6 + 8 * 65536 * 0.21e-6 + 65536 * 0.58e-6) = 0.44465 s.
-# Table 4: DPF 1.0 -> DPFS 0.8 is +25%; DPFL 0.9 -> DPFSL 0.6 is +50%. Table 5: 159600 / 0.9 s =
+# Table 4 (the paper's gain, (T_old - T_new) / T_old): DPF 1.0 -> DPFS 0.8 is +20%; DPFL 0.9 ->
+# DPFSL 0.6 is +33.3%. Table 5: 159600 / 0.9 s =
 # 0.177, / 0.6 s = 0.266. Table 8: 4 * 0.6 / 0.4 = 6.0 on 8 nodes, 75%. Table 9: 262144 / 1.0 s
 # and / 0.8 s. Table 10 at 4 nodes: the median of 0.01 .. 0.07 over the 8 group-interleaved runs.
 expect_all("${out}"
     "     4     2x2     0.5000     0.3000     0.4446"
-    "     4    1.0000    0.8000   +25.0%    0.9000    0.6000   +50.0%"
-    "teapot          4      0.177      0.266    +50.0%"
+    "     4    1.0000    0.8000   +20.0%    0.9000    0.6000   +33.3%"
+    "teapot          4      0.177      0.266    +33.3%"
     "teapot        4.0 / 100%     6.0 / 75%"
     "     4       0.262       0.328"
     "     4     2x2     0.0350     0.0100     0.0700      8")

@@ -5,12 +5,12 @@
         the same SMPI command twice: the report sections that hold simulated times (the frames,
         the averages, the rate) are byte-identical, and the simulated Rend is not zero
     cost_model_tests.py isolation ROOT BUILD CLAIMS
-        bench/calibrate_i860.py on the claims file, on a copy with every number outside
-        "calibration" changed (same constants), and on a copy with one calibration cell changed
-        (different constants)
+        bench/delta_fit.py's fit on its committed basis opens the training cells and the basis and
+        no other file (an audit hook), gives the same constants twice, and other constants when a
+        training cell changes
     cost_model_tests.py reproduces ROOT BUILD CLAIMS TOLERANCE
-        the committed constants give each calibration cell's Rend within TOLERANCE (relative),
-        20 frames at section 5's settings
+        the committed constants and platforms give the figures the basis recorded at the fitted
+        point within TOLERANCE (relative), 20 frames at section 5's settings
 """
 import json
 import os
@@ -61,73 +61,92 @@ def determinism(root, build, scheme, nodes):
           % (scheme, nodes, ra["average"]["rend_s"], ra["average"]["comp_s"], ra["average"]["total_s"]))
 
 
-def calibrate(root, build, claims, out):
-    cmd = [sys.executable, os.path.join(root, "bench", "calibrate_i860.py"), "--claims", claims,
-           "--build", build, "--out", out]
+# The fit (bench/delta_fit.py) on the committed basis of its last sweep: quick, no simulation.
+READS_PROBE = r"""
+import json, os, runpy, sys
+opened = []
+def hook(event, args):
+    if event == "open" and isinstance(args[0], str):
+        opened.append(os.path.realpath(args[0]))
+sys.addaudithook(hook)
+script, log = sys.argv[1], sys.argv[2]
+sys.argv = [script] + sys.argv[3:]
+try:
+    runpy.run_path(script, run_name="__main__")
+finally:
+    with open(log, "w") as f:
+        json.dump(opened, f)
+"""
+
+
+def fit(root, train, basis, out, log):
+    cmd = [sys.executable, "-c", READS_PROBE, os.path.join(root, "bench", "delta_fit.py"), log, "fit",
+           "--train", train, "--basis", basis, "--out", out, "--sweeps", "2"]
     p = subprocess.run(cmd, stdout=subprocess.PIPE, stderr=subprocess.PIPE, universal_newlines=True)
     if p.returncode != 0:
-        sys.exit("calibration failed: %s\n%s" % (" ".join(cmd), p.stderr[-3000:]))
+        sys.exit("the fit failed: %s\n%s" % (" ".join(cmd[3:]), p.stderr[-3000:]))
     with open(out) as f:
-        text = f.read()
-    return re.findall(r"#define SIM_COST_\w+ (\S+)", text), text
-
-
-def perturb(x, path=()):
-    """Every number changed (booleans and the calibration object left alone)."""
-    if isinstance(x, dict):
-        return {k: (v if path == () and k == "calibration" else perturb(v, path + (k,))) for k, v in x.items()}
-    if isinstance(x, list):
-        return [perturb(v, path) for v in x]
-    if isinstance(x, bool):
-        return x
-    if isinstance(x, (int, float)):
-        return x * 1.37 + 1
-    return x
+        point = json.load(f)
+    with open(log) as f:
+        opened = json.load(f)
+    return point, opened
 
 
 def isolation(root, build, claims):
-    with open(claims) as f:
-        base = json.load(f)
+    """The fit reads the training cells and its basis, nothing else (no claims, no held-out
+    table); the same inputs give the same constants; another training cell, other constants."""
+    train = os.path.join(root, "bench", "paper_train.json")
+    basis = os.path.join(root, "bench", "delta_fit_basis.json")
     with tempfile.TemporaryDirectory() as d:
-        c0, _ = calibrate(root, build, claims, os.path.join(d, "base.h"))
-        others = os.path.join(d, "others.json")
-        changed = perturb(base)
-        if json.dumps(changed, sort_keys=True) == json.dumps(base, sort_keys=True):
-            sys.exit("the claims file has no number outside calibration to change")
-        with open(others, "w") as f:
-            json.dump(changed, f)
-        c1, _ = calibrate(root, build, others, os.path.join(d, "others.h"))
-        if c1 != c0:
-            sys.exit("numbers outside \"calibration\" changed the constants: %s -> %s" % (c0, c1))
-        one = json.loads(json.dumps(base))
-        first = sorted(one["calibration"])[0]
-        one["calibration"][first]["seconds"] *= 1.05
-        cell = os.path.join(d, "cell.json")
-        with open(cell, "w") as f:
-            json.dump(one, f)
-        c2, _ = calibrate(root, build, cell, os.path.join(d, "cell.h"))
-        if c2 == c0:
-            sys.exit("changing calibration cell %s did not change the constants %s" % (first, c0))
-    print("isolated: constants %s; the same with every other number changed; %s with %s 5%% slower"
-          % (c0, c2, first))
+        p0, opened = fit(root, train, basis, os.path.join(d, "p0.json"), os.path.join(d, "log0.json"))
+        reads = sorted(set(x for x in opened if not x.startswith(os.path.realpath(d)) and
+                           not x.endswith(".py") and not x.endswith(".pyc") and "/lib/python" not in x
+                           and not x.startswith("/dev/") and not x.startswith("/proc/")))
+        allowed = {os.path.realpath(train), os.path.realpath(basis)}
+        extra = [x for x in reads if x not in allowed]
+        if extra:
+            sys.exit("the fit read files besides the training cells and its basis: %s" % ", ".join(extra))
+        p1, _ = fit(root, train, basis, os.path.join(d, "p1.json"), os.path.join(d, "log1.json"))
+        if p1 != p0:
+            sys.exit("the same inputs gave other constants: %s -> %s" % (p0, p1))
+        with open(train) as f:
+            t = json.load(f)
+        t["table6"]["pp"]["rend"][0] *= 1.10  # PP's Rend on 8 nodes 10% slower
+        moved = os.path.join(d, "train.json")
+        with open(moved, "w") as f:
+            json.dump(t, f)
+        p2, _ = fit(root, moved, basis, os.path.join(d, "p2.json"), os.path.join(d, "log2.json"))
+        if p2["point"] == p0["point"]:
+            sys.exit("a changed training cell left the constants as they were: %s" % p0["point"])
+    print("isolated: the fit read %s only; the same constants twice; PP's 8-node Rend 10%% slower moves "
+          "triangle %.4g -> %.4g" % (", ".join(os.path.basename(x) for x in reads), p0["point"]["triangle"],
+                                     p2["point"]["triangle"]))
 
 
 def reproduces(root, build, claims, tolerance):
-    with open(claims) as f:
-        cal = json.load(f)["calibration"]
+    """The committed constants and platforms are the fitted ones: a run now gives the figures the
+    basis recorded at the fitted point (Teapot PP on 8 nodes, Tree PP on 16)."""
+    basis_path = os.path.join(root, "bench", "delta_fit_basis.json")
+    with open(basis_path) as f:
+        basis = json.load(f)
     worst = 0.0
     with tempfile.TemporaryDirectory() as d:
-        for name in sorted(cal):
-            c = cal[name]
-            text = run_smpi(root, build, int(c["nodes"]), ["--scene", c["scene"], "--scheme", c["scheme"]] + SETTINGS,
-                            os.path.join(d, name + ".json"))
-            got = json.loads(text)["average"]["rend_s"]
-            err = abs(got - c["seconds"]) / c["seconds"]
-            worst = max(worst, err)
-            print("%s: published Rend %.6f s, simulated %.6f s, error %.2e" % (name, c["seconds"], got, err))
+        for scene, scheme, nodes in (("teapot", "pp", 8), ("tree", "pp", 16)):
+            key = "%s-%s-%d" % (scene, scheme, nodes)
+            text = run_smpi(root, build, nodes, ["--scene", scene, "--scheme", scheme] + SETTINGS,
+                            os.path.join(d, key + ".json"))
+            r = json.loads(text)
+            frames = basis["runs"][key]
+            want_rend = sum(fr["rend_max"] for fr in frames) / len(frames)
+            want_total = sum(fr["total_max"] for fr in frames) / len(frames)
+            got_rend, got_total = r["average"]["rend_s"], r["average"]["total_s"]
+            for what, got, want in (("Rend", got_rend, want_rend), ("Total", got_total, want_total)):
+                err = abs(got - want) / want
+                worst = max(worst, err)
+                print("%s %s: the basis %.6f s, now %.6f s, error %.2e" % (key, what, want, got, err))
     if worst > tolerance:
-        sys.exit("the committed calibration misses a cell by %.3g (tolerance %g): rerun bench/calibrate_i860.py"
-                 % (worst, tolerance))
+        sys.exit("the committed constants or platforms are not the fit's (error %.3g, tolerance %g): "
+                 "rerun bench/delta_fit.py iterate --write" % (worst, tolerance))
 
 
 def main():
