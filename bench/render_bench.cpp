@@ -2,8 +2,11 @@
  * scene, with the split between geometry (steps 1-5, with the lighting of step 3) and
  * rasterisation (steps 6-7), and the peak memory. Prints figures; never fails on speed.
  *
- *   render_bench [--scene NAME]... [--res N] [--repeat R] [--subpixel keep|discard]
+ *   render_bench [--scene NAME]... [--res N] [--repeat R] [--subpixel keep|discard] [--track]
  *
+ * --track renders into a tracked Z-buffer (zbuf_track: the rasteriser lists each pixel it draws
+ * first, as DPF's and PPB's nodes do), whose clear resets only the listed pixels. The clear is
+ * not timed either way.
  * Each scene runs in its own child process, so its peak resident memory is its own. Each of the
  * R repeats renders all 20 frames twice: once in full, once with geometry only; the best repeat
  * is kept (the machine is shared). Rasterisation time = full - geometry only. Times are the CPU
@@ -49,7 +52,7 @@ static double run_frames(const Scene* scene, RenderSettings* settings, ZBuffer* 
   return sum;
 }
 
-static int bench_scene(const char* name, int res, int repeat, int subpixel) {
+static int bench_scene(const char* name, int res, int repeat, int subpixel, int track) {
   char err[512];
   Scene scene;
   scene_init(&scene);
@@ -64,7 +67,7 @@ static int bench_scene(const char* name, int res, int repeat, int subpixel) {
   scene_bounds(scene.tris, (long)scene.num_triangles, settings.bounds_lo, settings.bounds_hi);
   settings.have_bounds = 1;
   ZBuffer zbuf;
-  if (zbuf_alloc(&zbuf, res, res, err, sizeof err) != 0) {
+  if (zbuf_alloc(&zbuf, res, res, err, sizeof err) != 0 || (track && zbuf_track(&zbuf, err, sizeof err) != 0)) {
     fprintf(stderr, "render_bench: %s\n", err);
     return 1;
   }
@@ -100,7 +103,7 @@ static int bench_scene(const char* name, int res, int repeat, int subpixel) {
 
 int main(int argc, char** argv) {
   const char* scenes[16];
-  int num_scenes = 0, res = 512, repeat = 3, subpixel = SUBPIXEL_KEEP;
+  int num_scenes = 0, res = 512, repeat = 3, subpixel = SUBPIXEL_KEEP, track = 0;
   for (int i = 1; i < argc; i++) {
     const char* v = i + 1 < argc ? argv[i + 1] : NULL;
     if (!strcmp(argv[i], "--scene") && v && num_scenes < 16) {
@@ -112,11 +115,13 @@ int main(int argc, char** argv) {
     } else if (!strcmp(argv[i], "--repeat") && v && atoi(v) > 0) {
       repeat = atoi(v);
       i++;
+    } else if (!strcmp(argv[i], "--track")) {
+      track = 1;
     } else if (!strcmp(argv[i], "--subpixel") && v && (!strcmp(v, "keep") || !strcmp(v, "discard"))) {
       subpixel = !strcmp(v, "discard") ? SUBPIXEL_DISCARD : SUBPIXEL_KEEP;
       i++;
     } else {
-      fprintf(stderr, "usage: render_bench [--scene NAME]... [--res N] [--repeat R] [--subpixel keep|discard]\n");
+      fprintf(stderr, "usage: render_bench [--scene NAME]... [--res N] [--repeat R] [--subpixel keep|discard] [--track]\n");
       return 2;
     }
   }
@@ -124,15 +129,15 @@ int main(int argc, char** argv) {
     static const char* all[] = {"mountain", "tree", "tetra", "lattice", "teapot"};
     for (int k = 0; k < 5; k++) scenes[num_scenes++] = all[k];
   }
-  printf("one core (thread CPU time), %d x %d, 20-frame zoom-in, subpixel %s, best of %d\n", res, res,
-         subpixel == SUBPIXEL_DISCARD ? "discard" : "keep", repeat);
+  printf("one core (thread CPU time), %d x %d, 20-frame zoom-in, subpixel %s, best of %d%s\n", res, res,
+         subpixel == SUBPIXEL_DISCARD ? "discard" : "keep", repeat, track ? ", tracked Z-buffer" : "");
   printf("%-9s %8s %9s %10s %10s %9s %8s %8s %8s %9s\n", "scene", "tris", "Mtri/s", "frame ms",
          "geom ms", "rast ms", "rast", "frag/tri", "subpx%", "peak MiB");
   fflush(stdout);
   int status = 0;
   for (int k = 0; k < num_scenes; k++) {
     pid_t pid = fork();
-    if (pid == 0) _exit(bench_scene(scenes[k], res, repeat, subpixel));
+    if (pid == 0) _exit(bench_scene(scenes[k], res, repeat, subpixel, track));
     int ws = 0;
     if (pid < 0 || waitpid(pid, &ws, 0) < 0 || !WIFEXITED(ws) || WEXITSTATUS(ws) != 0) status = 1;
   }

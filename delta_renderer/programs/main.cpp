@@ -254,9 +254,9 @@ static int render_frames(const RenderOptions* opts, const Scene* scene, int firs
     FrameSetup setup;
     frame_setup(scene, f, opts->frames, settings, &setup, err, sizeof err);
     view_json_add_frame(view_json, &setup);
-    zbuf_clear(zbuf);
     RenderStats stats;
     render_stats_clear(&stats);
+    stats.pixels_cleared = zbuf_clear(zbuf);
     double t0 = now_seconds();
     render_triangles(&setup, scene->tris, (long)scene->num_triangles, zbuf, NULL, &stats);
     double t1 = now_seconds();

@@ -242,8 +242,10 @@ static void scan(AccContext* ctx, const AccTri* t, const double normal[3], const
       } else {
         const float kd = zbuffer_key_depth(depth, cf);
         const pixel_t k = pixel_make(kd, colour);
-        if (kd < 1.0f && k < tg->zbuf->pixels[index]) {
-          tg->zbuf->pixels[index] = k;
+        ZBuffer* zb = tg->zbuf;
+        if (kd < 1.0f && k < zb->pixels[index]) {
+          if (zb->active && zb->pixels[index] == PIXEL_EMPTY) zb->active[zb->active_count++] = (uint32_t)index;
+          zb->pixels[index] = k;
           ctx->stats->fragments_written++;
           if (tg->sink && tg->sink->remote_mask[index]) {
             tg->sink->emit(tg->sink, (uint32_t)index, k);

@@ -143,26 +143,35 @@ static inline unsigned raster_cover_small(const EdgeSetup* es, int nx, int ny) {
   return mask & box;
 }
 
-/* One covered fragment at column i, window row j, edge values e: depth test and write. */
+/* One covered fragment at column i, window row j, edge values e: depth test and write. With
+ * with_list (a compile-time constant, as with_sink) a write onto an empty pixel also lists it
+ * in list[*listed] (ZBuffer::active): the index is stored at every write, the count advanced
+ * only on the first, so the list costs no branch. */
 static inline __attribute__((always_inline)) void raster_fragment(
     const RasterTriangle* t, float inv_area, int64_t e0, int64_t e1, int64_t e2, int i, int j,
-    ZBuffer* zbuf, PixelSink* sink, const int with_sink, int64_t* written, int64_t* emitted) {
+    ZBuffer* zbuf, PixelSink* sink, const int with_sink, int64_t* written, int64_t* emitted,
+    const int with_list, uint32_t* list, int64_t* listed) {
   const float b0 = (float)e0 * inv_area, b1 = (float)e1 * inv_area, b2 = (float)e2 * inv_area;
   const float z = t->z[0] * b0 + t->z[1] * b1 + t->z[2] * b2;
   uint32_t zbits;
   memcpy(&zbits, &z, sizeof zbits);
   const size_t index = (size_t)(zbuf->height - 1 - j) * zbuf->width + i;
   pixel_t* pixel = zbuf->pixels + index;
+  const pixel_t old = *pixel;
   /* 0 <= z < 1 (a negative z has the sign bit and fails too), and not behind the pixel: the
    * colour is worked out only for a fragment that can win */
-  if (zbits < 0x3F800000u && zbits <= (uint32_t)(*pixel >> 32)) {
+  if (zbits < 0x3F800000u && zbits <= (uint32_t)(old >> 32)) {
     const uint32_t r = raster_channel(t->rgb[0][0] * b0 + t->rgb[1][0] * b1 + t->rgb[2][0] * b2);
     const uint32_t g = raster_channel(t->rgb[0][1] * b0 + t->rgb[1][1] * b1 + t->rgb[2][1] * b2);
     const uint32_t bl = raster_channel(t->rgb[0][2] * b0 + t->rgb[1][2] * b1 + t->rgb[2][2] * b2);
     const pixel_t key = ((pixel_t)zbits << 32) | pack_rgba8(r, g, bl, 255);
-    if (key < *pixel) {
+    if (key < old) {
       *pixel = key;
       (*written)++;
+      if (with_list) {
+        list[*listed] = (uint32_t)index;
+        *listed += old == PIXEL_EMPTY;
+      }
       if (with_sink && sink->remote_mask[index]) {
         sink->emit(sink, (uint32_t)index, key);
         (*emitted)++;
@@ -175,7 +184,8 @@ static inline __attribute__((always_inline)) void raster_fragment(
  * (raster_cover_small): only those are visited. */
 static inline __attribute__((always_inline)) void raster_small(
     const RasterTriangle* t, const EdgeSetup* es, unsigned mask, int i0, int j0, ZBuffer* zbuf,
-    PixelSink* sink, const int with_sink, int64_t* fragments, int64_t* written, int64_t* emitted) {
+    PixelSink* sink, const int with_sink, int64_t* fragments, int64_t* written, int64_t* emitted,
+    const int with_list, uint32_t* list, int64_t* listed) {
   const float inv_area = 1.0f / (float)t->area2;
   while (mask) {
     const int bit = __builtin_ctz(mask);
@@ -185,15 +195,18 @@ static inline __attribute__((always_inline)) void raster_small(
     const int64_t e1 = es->value[1] + di * es->step_x[1] + dj * es->step_y[1];
     const int64_t e2 = es->value[2] + di * es->step_x[2] + dj * es->step_y[2];
     (*fragments)++;
-    raster_fragment(t, inv_area, e0, e1, e2, i0 + di, j0 + dj, zbuf, sink, with_sink, written, emitted);
+    raster_fragment(t, inv_area, e0, e1, e2, i0 + di, j0 + dj, zbuf, sink, with_sink, written, emitted,
+                    with_list, list, listed);
   }
 }
 
-/* Scan-convert t over the pixel box [i0,i1] x [j0,j1] (from raster_bbox). with_sink is a
- * compile-time constant at every call site, so the no-sink path carries no test for it. */
+/* Scan-convert t over the pixel box [i0,i1] x [j0,j1] (from raster_bbox). with_sink and
+ * with_list are compile-time constants at every call site, so the path without a sink or a
+ * list carries no test for either. */
 static inline __attribute__((always_inline)) void raster_scan(
     const RasterTriangle* t, int i0, int i1, int j0, int j1, ZBuffer* zbuf, PixelSink* sink,
-    const int with_sink, int64_t* fragments, int64_t* written, int64_t* emitted) {
+    const int with_sink, int64_t* fragments, int64_t* written, int64_t* emitted,
+    const int with_list, uint32_t* list, int64_t* listed) {
   EdgeSetup es;
   raster_edges(t, i0, j0, &es);
   const float inv_area = 1.0f / (float)t->area2;
@@ -203,7 +216,8 @@ static inline __attribute__((always_inline)) void raster_scan(
     for (int i = i0; i <= i1; i++) {
       if (((e0 + es.bias[0]) | (e1 + es.bias[1]) | (e2 + es.bias[2])) >= 0) {
         n_frag++;
-        raster_fragment(t, inv_area, e0, e1, e2, i, j, zbuf, sink, with_sink, written, emitted);
+        raster_fragment(t, inv_area, e0, e1, e2, i, j, zbuf, sink, with_sink, written, emitted, with_list,
+                        list, listed);
       }
       e0 += es.step_x[0];
       e1 += es.step_x[1];

@@ -2,7 +2,10 @@
  * (the 20-frame zoom-in of §5) and its per-frame statistics (Table 3).
  *
  * The API the composition schemes build on:
- *   - a ZBuffer allocated once (zbuf_alloc) and cleared per frame (zbuf_clear, step 9);
+ *   - a ZBuffer allocated once (zbuf_alloc) and cleared per frame (zbuf_clear, step 9); with
+ *     zbuf_track it also lists the pixels each frame draws, so DPF's queues and PPB's boxes come
+ *     from those (§4.5: a pixel joins its owner's queue as it is rendered) and the clear costs
+ *     what was drawn, not the screen;
  *   - frame_setup() fills a FrameSetup (step 0) for frame k of the zoom-in;
  *   - render_triangles() runs steps 1-7 on a range of triangles; it keeps no state between calls
  *     beyond the Z-buffer and the statistics, so DPFS/DPFSL may call it every n = 30 triangles;
@@ -30,11 +33,24 @@
 struct ZBuffer {
   int width, height;
   pixel_t* pixels; /* width * height keys; PIXEL_EMPTY where nothing was drawn */
+  /* The frame's active pixels, kept only once zbuf_track turned tracking on (NULL: off, the
+   * default, and the rasteriser's loop has no test for it): the index of every pixel whose key
+   * a renderer changed from PIXEL_EMPTY since the last zbuf_clear, each once, in the order
+   * drawn. Room for width * height + 1 (the append is branch-free: one slot past the end). */
+  uint32_t* active;
+  int64_t active_count;
 };
 
 /* 0, or -1 with a message (size out of [RENDER_MIN_RES, RENDER_MAX_RES], or no memory). */
 int zbuf_alloc(ZBuffer* zbuf, int width, int height, char* err, size_t errlen);
-void zbuf_clear(ZBuffer* zbuf); /* every pixel to PIXEL_EMPTY */
+/* Tracking on: from now on every render_triangles call lists the pixels it draws first. 0, or
+ * -1 with a message (no memory). */
+int zbuf_track(ZBuffer* zbuf, char* err, size_t errlen);
+/* Back to an empty buffer; returns the pixels reset (RenderStats::pixels_cleared). Tracking
+ * off: every pixel, width * height. On: only the listed ones, and the list emptied; so with
+ * tracking on, anything else that wrote into the buffer (a composition: compose.h's
+ * compose_clear_written) resets what it wrote itself, and nothing else may empty a pixel. */
+int64_t zbuf_clear(ZBuffer* zbuf);
 void zbuf_free(ZBuffer* zbuf);
 
 /* ---- settings chosen once per run ---- */
@@ -69,7 +85,8 @@ struct FrameSetup;
 struct ZBuffer;
 struct PixelSink;
 struct RenderStats;
-/* A renderer of render_triangles's contract (the same ZBuffer keys, PixelSink and RenderStats). */
+/* A renderer of render_triangles's contract (the same ZBuffer keys and active list, PixelSink and
+ * RenderStats). */
 typedef void (*RenderTrianglesFn)(const FrameSetup* setup, const Triangle* tris, long count,
                                   ZBuffer* zbuf, PixelSink* sink, RenderStats* stats);
 
@@ -176,6 +193,8 @@ struct RenderStats {
                                  rejected (off screen) and no-pixel triangles are never lit */
   double area_sum;            /* screen area in pixels of the triangles reaching scan conversion */
   int64_t area_count;         /* how many triangles area_sum adds up */
+  int64_t pixels_cleared;     /* the frame's clear (zbuf_clear, and a composition's own reset
+                                 when the buffer is tracked): pixels reset to PIXEL_EMPTY */
 };
 
 void render_stats_clear(RenderStats* stats);

@@ -168,6 +168,8 @@ static void render_clipped(const FrameSetup* setup, const WindowMap* map, const 
   }
   if (setup->geometry_only) return;
   int drew = 0;
+  uint32_t* list = zbuf->active;
+  int64_t* listed = &zbuf->active_count;
   for (int p = 0; p < num_pieces; p++) {
     int i0, i1, j0, j1;
     int32_t xmin, xmax, ymin, ymax;
@@ -175,12 +177,12 @@ static void render_clipped(const FrameSetup* setup, const WindowMap* map, const 
                      &xmax, &ymin, &ymax))
       continue;
     drew = 1;
-    if (sink)
-      raster_scan(&pieces[p], i0, i1, j0, j1, zbuf, sink, 1, &s->fragments, &s->fragments_written,
-                  &s->fragments_emitted);
-    else
-      raster_scan(&pieces[p], i0, i1, j0, j1, zbuf, sink, 0, &s->fragments, &s->fragments_written,
-                  &s->fragments_emitted);
+    const RasterTriangle* t = &pieces[p];
+    int64_t *fr = &s->fragments, *wr = &s->fragments_written, *em = &s->fragments_emitted;
+    if (sink && list) raster_scan(t, i0, i1, j0, j1, zbuf, sink, 1, fr, wr, em, 1, list, listed);
+    else if (sink) raster_scan(t, i0, i1, j0, j1, zbuf, sink, 1, fr, wr, em, 0, 0, 0);
+    else if (list) raster_scan(t, i0, i1, j0, j1, zbuf, sink, 0, fr, wr, em, 1, list, listed);
+    else raster_scan(t, i0, i1, j0, j1, zbuf, sink, 0, fr, wr, em, 0, 0, 0);
   }
   if (drew)
     s->rasterised++;
@@ -377,11 +379,15 @@ RENDER_INLINE int cover_block(Candidate cand[], int num_cand, int32_t covering[]
   return num_covering;
 }
 
-/* 3: lighting, only for triangles that will produce fragments; 6-7: scan conversion. */
+/* 3: lighting, only for triangles that will produce fragments; 6-7: scan conversion. With
+ * with_list the list's count is a local too (in memory it could alias the pixels). */
 RENDER_INLINE void light_and_scan_block(const FrameSetup* setup, const LoopFrame* lf, const Triangle* block,
                                         Candidate cand[], const int32_t covering[], int num_covering,
-                                        ZBuffer* zbuf, PixelSink* sink, const int with_sink, LoopCounts* n) {
+                                        ZBuffer* zbuf, PixelSink* sink, const int with_sink,
+                                        const int with_list, LoopCounts* n) {
   int64_t n_rasterised = 0, n_fragments = 0, n_written = 0, n_emitted = 0; /* registers, as above */
+  uint32_t* list = with_list ? zbuf->active : 0;
+  int64_t n_listed = with_list ? zbuf->active_count : 0;
   for (int q = 0; q < num_covering; q++) {
     Candidate* c = &cand[covering[q]];
     const Triangle* tri = &block[c->index];
@@ -392,11 +398,12 @@ RENDER_INLINE void light_and_scan_block(const FrameSetup* setup, const LoopFrame
     n_rasterised++;
     if (c->small)
       raster_small(&c->tri, &c->edges, c->mask, c->i0, c->j0, zbuf, sink, with_sink, &n_fragments,
-                   &n_written, &n_emitted);
+                   &n_written, &n_emitted, with_list, list, &n_listed);
     else
       raster_scan(&c->tri, c->i0, c->i1, c->j0, c->j1, zbuf, sink, with_sink, &n_fragments,
-                  &n_written, &n_emitted);
+                  &n_written, &n_emitted, with_list, list, &n_listed);
   }
+  if (with_list) zbuf->active_count = n_listed;
   n->rasterised += n_rasterised;
   n->fragments += n_fragments;
   n->written += n_written;
@@ -422,7 +429,7 @@ RENDER_INLINE void add_counts(const LoopCounts* n, long count, RenderStats* s) {
 }
 
 RENDER_INLINE void render_loop(const FrameSetup* setup, const Triangle* tris, long count, ZBuffer* zbuf,
-                               PixelSink* sink, RenderStats* stats, const int with_sink) {
+                               PixelSink* sink, RenderStats* stats, const int with_sink, const int with_list) {
   RenderStats s; /* the clipped path's counts */
   render_stats_clear(&s);
   WindowMap map;
@@ -444,7 +451,7 @@ RENDER_INLINE void render_loop(const FrameSetup* setup, const Triangle* tris, lo
     const int num_covering = cover_block(cand, num_cand, covering);
     n.no_pixel += num_cand - num_covering;
     n.lit += num_covering;
-    light_and_scan_block(setup, &lf, block, cand, covering, num_covering, zbuf, sink, with_sink, &n);
+    light_and_scan_block(setup, &lf, block, cand, covering, num_covering, zbuf, sink, with_sink, with_list, &n);
     if (n.area_fixed > ((int64_t)1 << 62)) { /* area2 < 2^46 (raster.h), so a block adds < 2^53 */
       s.area_sum += (double)n.area_fixed / (double)SUBPIXEL_AREA2;
       n.area_fixed = 0;
@@ -462,8 +469,13 @@ void render_triangles(const FrameSetup* setup, const Triangle* tris, long count,
     setup->render_fn(setup, tris, count, zbuf, sink, stats);
     return;
   }
-  if (sink)
-    render_loop(setup, tris, count, zbuf, sink, stats, 1);
+  /* one instantiation per (sink, list): the one-node renderer's has neither test */
+  if (sink && zbuf->active)
+    render_loop(setup, tris, count, zbuf, sink, stats, 1, 1);
+  else if (sink)
+    render_loop(setup, tris, count, zbuf, sink, stats, 1, 0);
+  else if (zbuf->active)
+    render_loop(setup, tris, count, zbuf, 0, stats, 0, 1);
   else
-    render_loop(setup, tris, count, zbuf, 0, stats, 0);
+    render_loop(setup, tris, count, zbuf, 0, stats, 0, 0);
 }

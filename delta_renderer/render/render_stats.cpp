@@ -26,6 +26,7 @@ void render_stats_add(RenderStats* total, const RenderStats* part) {
   total->lit += part->lit;
   total->area_sum += part->area_sum;
   total->area_count += part->area_count;
+  total->pixels_cleared += part->pixels_cleared;
 }
 
 double render_stats_avg_triangle_size(const RenderStats* stats) {

@@ -12,7 +12,8 @@
  *   accuracy_tests trade_options  delta_render's accuracy options: the trades and the renderer
  *   accuracy_tests trades_zbuffer the configurable renderer's ZBuffer path: the AccBuffer picture
  *                                 of the same trades, any split and order the same keys; the
- *                                 quantised ones travel in the compact DPF pixels exactly
+ *                                 quantised ones travel in the compact DPF pixels exactly; a
+ *                                 tracked buffer lists each pixel it draws once (render.h)
  */
 #include <math.h>
 #include <stdio.h>
@@ -182,7 +183,7 @@ static void test_degenerate(void) {
   static Triangle tris[2000];
   const int n = make_degenerate(tris, 2000);
   pixel_t* storage = (pixel_t*)malloc(sizeof(pixel_t) * (RES * RES + 2 * MARGIN));
-  ZBuffer zbuf = {RES, RES, storage + MARGIN};
+  ZBuffer zbuf = {RES, RES, storage + MARGIN, NULL, 0}; /* no active-pixel list */
   AccBuffer acc;
   if (!storage || acc_buffer_alloc(&acc, RES, RES, err, sizeof err)) {
     fprintf(stderr, "no memory\n");
@@ -471,6 +472,21 @@ static void test_trade_options(void) {
 /* The configurable ZBuffer path against the AccBuffer render of the same trades: the same
  * picture (the key orders as the compared depth); any split and order of the triangles, and
  * render_triangles with render_fn set, the same keys. */
+/* Pixels wrong in a tracked buffer's active-pixel list: listed twice or empty, or drawn and not
+ * listed (render.h's ZBuffer::active: exactly the non-empty pixels, each once). */
+static long list_errors(const ZBuffer* zb) {
+  static uint8_t seen[RES * RES];
+  memset(seen, 0, sizeof seen);
+  long bad = 0;
+  for (int64_t k = 0; k < zb->active_count; k++) {
+    const uint32_t t = zb->active[k];
+    if (t >= (uint32_t)(RES * RES)) return bad + 1;
+    bad += seen[t]++ != 0 || zb->pixels[t] == PIXEL_EMPTY;
+  }
+  for (int i = 0; i < RES * RES; i++) bad += zb->pixels[i] != PIXEL_EMPTY && !seen[i];
+  return bad;
+}
+
 static void test_trades_zbuffer(void) {
   struct Config {
     const char* name;
@@ -498,7 +514,7 @@ static void test_trades_zbuffer(void) {
   ZBuffer whole, split;
   AccBuffer acc;
   if (zbuf_alloc(&whole, RES, RES, err, sizeof err) || zbuf_alloc(&split, RES, RES, err, sizeof err) ||
-      acc_buffer_alloc(&acc, RES, RES, err, sizeof err)) {
+      zbuf_track(&split, err, sizeof err) || acc_buffer_alloc(&acc, RES, RES, err, sizeof err)) {
     fprintf(stderr, "%s\n", err);
     exit(1);
   }
@@ -582,6 +598,8 @@ static void test_trades_zbuffer(void) {
         fs.render_fn = NULL;
         CHECK(memcmp(whole.pixels, split.pixels, sizeof(pixel_t) * RES * RES) == 0,
               "%s %d %s: another split and order of the triangles gives other keys", scenes[sc], frames[fi], c.name);
+        const long wrong = list_errors(&split); /* split is tracked */
+        CHECK(wrong == 0, "%s %d %s: %ld pixels wrong in the active-pixel list", scenes[sc], frames[fi], c.name, wrong);
       }
     }
     scene_free(&scene);

@@ -4,7 +4,7 @@ add_executable(render_tests render_tests.cpp)
 target_link_libraries(render_tests PRIVATE delta_render_core spd)
 
 foreach(t fill_rule tiling interpolation lighting culling clipping scale subpixel sink order
-          setup_errors zoom table3_stats)
+          setup_errors zoom table3_stats active_list)
   add_test(NAME render.${t} COMMAND render_tests ${t})
   set_tests_properties(render.${t} PROPERTIES TIMEOUT 120 LABELS render)
 endforeach()

@@ -1,6 +1,6 @@
 /* render_tests.cpp: tests of the one-node renderer (§3.2), one CTest per argument:
  *   fill_rule, tiling, interpolation, lighting, culling, clipping, scale, subpixel, sink, order,
- *   setup_errors, zoom, table3_stats
+ *   setup_errors, zoom, table3_stats, active_list
  * Each prints what it checked and exits non-zero on the first failure. */
 #include <math.h>
 #include <stdio.h>
@@ -402,6 +402,22 @@ static int ray_hit(const Camera* cam, const Triangle* t, int i, int j, double* m
   return m >= 0 && tt >= cam->near_z && tt <= cam->far_z;
 }
 
+/* What is wrong with zb's active-pixel list, or NULL: it must be exactly the non-empty pixels,
+ * each once. */
+static const char* list_problem(const ZBuffer* zb, std::vector<uint8_t>& seen) {
+  const int64_t z = (int64_t)zb->width * zb->height;
+  seen.assign((size_t)z, 0);
+  for (int64_t k = 0; k < zb->active_count; k++) {
+    const uint32_t t = zb->active[k];
+    if ((int64_t)t >= z) return "an index off the screen";
+    if (seen[t]++) return "a pixel listed twice";
+    if (zb->pixels[t] == PIXEL_EMPTY) return "an empty pixel listed";
+  }
+  for (int64_t t = 0; t < z; t++)
+    if (zb->pixels[t] != PIXEL_EMPTY && !seen[t]) return "a drawn pixel not listed";
+  return NULL;
+}
+
 /* At 128 x 128 and at the largest resolution, 2048 x 2048, where the fixed-point coordinates
  * inside the guard band are largest. */
 static void clipping_at(const int R) {
@@ -409,9 +425,12 @@ static void clipping_at(const int R) {
   /* a Z-buffer inside a larger array, canaries around it, to catch any write off the screen */
   const size_t guard = 4096;
   std::vector<pixel_t> mem((size_t)R * R + 2 * guard, (pixel_t)0x0123456789abcdefULL);
-  ZBuffer zb;
+  ZBuffer zb = {};
   zb.width = zb.height = R;
   zb.pixels = mem.data() + guard;
+  /* tracked: the clipped path lists the pixels it draws as the others do */
+  CHECK(zbuf_track(&zb, err, sizeof err) == 0, "%s", err);
+  std::vector<uint8_t> seen;
   /* the scene's only job is to give frame_setup a view and bounds; the triangles are ours */
   Scene s;
   scene_init(&s);
@@ -467,6 +486,8 @@ static void clipping_at(const int R) {
     for (size_t g = 0; g < guard; g++)
       CHECK(mem[g] == (pixel_t)0x0123456789abcdefULL && mem[guard + (size_t)R * R + g] == (pixel_t)0x0123456789abcdefULL,
             "%s: a write outside the screen", cases[c].what);
+    const char* why = list_problem(&zb, seen);
+    CHECK(!why, "%s: the active-pixel list: %s", cases[c].what, why);
     long covered = 0, expected = 0, unsure = 0;
     for (int j = 0; j < R; j++)
       for (int i = 0; i < R; i++) {
@@ -485,6 +506,7 @@ static void clipping_at(const int R) {
            cases[c].what, covered, expected, unsure, (long long)st.clipped, (long long)st.rejected);
   }
   s.num_triangles = 0;
+  free(zb.active); /* the pixels are mem's */
 }
 
 static void test_clipping(void) {
@@ -661,6 +683,70 @@ static void test_sink(void) {
   zbuf_free(&a);
   zbuf_free(&b);
   scene_free(&s);
+}
+
+/* A tracked Z-buffer (zbuf_track) lists every pixel it draws first, once: the list is exactly
+ * the non-empty pixels and the picture the untracked buffer's, without and with a sink (in
+ * DPFS's 30-triangle calls), culling on and off (the clipped path: clipping_at); its clear resets
+ * exactly the listed pixels and returns how many, the untracked one width * height. The frames
+ * run on one tracked buffer, so a pixel the clear missed would show in the next frame. */
+static void test_active_list(void) {
+  char err[256];
+  const int R = 256;
+  ZBuffer a, b;
+  CHECK(zbuf_alloc(&a, R, R, err, sizeof err) == 0 && zbuf_alloc(&b, R, R, err, sizeof err) == 0, "%s", err);
+  CHECK(a.active == NULL && zbuf_clear(&a) == (int64_t)R * R, "an untracked buffer lists, or its clear is not R * R");
+  CHECK(zbuf_track(&b, err, sizeof err) == 0 && b.active && b.active_count == 0, "zbuf_track: %s", err);
+  std::vector<uint8_t> mask(R * R), seen;
+  for (int i = 0; i < R * R; i++) mask[i] = ((i / R) / 8 + (i % R) / 8) % 2;
+  int64_t listed = 0;
+  const struct { const char* scene; int sf; } scenes[] = {{"teapot", 12}, {"mountain", 4}};
+  for (const auto& sc : scenes) {
+    Scene s;
+    CHECK(load_scene(sc.scene, sc.sf, &s) == 0, "scene");
+    RenderSettings rs;
+    render_settings_default(&rs);
+    rs.width = rs.height = R;
+    for (int cull = 1; cull >= 0; cull--)
+      for (int frame = 1; frame <= 20; frame += 19)
+        for (int with_sink = 0; with_sink <= 1; with_sink++) {
+          rs.cull_backfaces = cull;
+          FrameSetup fs;
+          CHECK(frame_setup(&s, frame, 20, &rs, &fs, err, sizeof err) == 0, "%s", err);
+          RenderStats sa, sb;
+          render_stats_clear(&sa);
+          render_stats_clear(&sb);
+          zbuf_clear(&a);
+          const int64_t had = b.active_count;
+          CHECK(zbuf_clear(&b) == had && b.active_count == 0, "the tracked clear did not return its list's count");
+          for (int64_t t = 0; t < (int64_t)R * R; t++)
+            CHECK(b.pixels[t] == PIXEL_EMPTY, "%s frame %d: pixel %lld left by the tracked clear", sc.scene, frame,
+                  (long long)t);
+          render_triangles(&fs, s.tris, (long)s.num_triangles, &a, NULL, &sa);
+          SinkLog log;
+          log.last.assign(R * R, PIXEL_EMPTY);
+          log.count.assign(R * R, 0);
+          log.mask = mask.data();
+          log.bad = 0;
+          PixelSink sink = {mask.data(), sink_emit, &log};
+          for (long t = 0; t < (long)s.num_triangles; t += 30)
+            render_triangles(&fs, s.tris + t, (long)s.num_triangles - t < 30 ? (long)s.num_triangles - t : 30, &b,
+                             with_sink ? &sink : NULL, &sb);
+          CHECK(memcmp(a.pixels, b.pixels, sizeof(pixel_t) * R * R) == 0, "%s frame %d: tracking changed the picture",
+                sc.scene, frame);
+          const char* why = list_problem(&b, seen);
+          CHECK(!why, "%s frame %d cull %d sink %d: %s", sc.scene, frame, cull, with_sink, why);
+          CHECK(b.active_count > 0 && b.active_count <= sb.fragments_written, "%s frame %d: %lld listed, %lld written",
+                sc.scene, frame, (long long)b.active_count, (long long)sb.fragments_written);
+          CHECK(sa.fragments_written == sb.fragments_written, "%s frame %d: counts differ with the list", sc.scene, frame);
+          listed += b.active_count;
+        }
+    scene_free(&s);
+  }
+  printf("active_list: %lld pixels listed over 16 frames, each drawn pixel once (the clipped path: render.clipping)\n",
+         (long long)listed);
+  zbuf_free(&a);
+  zbuf_free(&b);
 }
 
 /* Any drawing order gives the same bits (the pixel_min rule). */
@@ -853,7 +939,7 @@ int main(int argc, char** argv) {
                {"lighting", test_lighting},   {"culling", test_culling}, {"clipping", test_clipping},
                {"scale", test_scale},         {"subpixel", test_subpixel}, {"sink", test_sink},
                {"order", test_order},         {"setup_errors", test_setup_errors}, {"zoom", test_zoom},
-               {"table3_stats", test_table3_stats}};
+               {"table3_stats", test_table3_stats}, {"active_list", test_active_list}};
   for (size_t i = 0; i < sizeof tests / sizeof tests[0]; i++)
     if (!strcmp(argv[1], tests[i].name)) {
       tests[i].run();
