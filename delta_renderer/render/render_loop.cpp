@@ -461,6 +461,24 @@ RENDER_INLINE void render_loop(const FrameSetup* setup, const Triangle* tris, lo
   render_stats_add(stats, &s);
 }
 
+#define RENDER_OWN static __attribute__((noinline))
+RENDER_OWN void render_loop_plain(const FrameSetup* setup, const Triangle* tris, long count, ZBuffer* zbuf,
+                                  RenderStats* stats) {
+  render_loop(setup, tris, count, zbuf, 0, stats, 0, 0);
+}
+RENDER_OWN void render_loop_listed(const FrameSetup* setup, const Triangle* tris, long count, ZBuffer* zbuf,
+                                   RenderStats* stats) {
+  render_loop(setup, tris, count, zbuf, 0, stats, 0, 1);
+}
+RENDER_OWN void render_loop_sink(const FrameSetup* setup, const Triangle* tris, long count, ZBuffer* zbuf,
+                                 PixelSink* sink, RenderStats* stats) {
+  render_loop(setup, tris, count, zbuf, sink, stats, 1, 0);
+}
+RENDER_OWN void render_loop_sink_listed(const FrameSetup* setup, const Triangle* tris, long count, ZBuffer* zbuf,
+                                        PixelSink* sink, RenderStats* stats) {
+  render_loop(setup, tris, count, zbuf, sink, stats, 1, 1);
+}
+
 void render_triangles(const FrameSetup* setup, const Triangle* tris, long count, ZBuffer* zbuf,
                       PixelSink* sink, RenderStats* stats) {
   if (count <= 0) return;
@@ -469,13 +487,10 @@ void render_triangles(const FrameSetup* setup, const Triangle* tris, long count,
     setup->render_fn(setup, tris, count, zbuf, sink, stats);
     return;
   }
-  /* one instantiation per (sink, list): the one-node renderer's has neither test */
-  if (sink && zbuf->active)
-    render_loop(setup, tris, count, zbuf, sink, stats, 1, 1);
-  else if (sink)
-    render_loop(setup, tris, count, zbuf, sink, stats, 1, 0);
-  else if (zbuf->active)
-    render_loop(setup, tris, count, zbuf, 0, stats, 0, 1);
-  else
-    render_loop(setup, tris, count, zbuf, 0, stats, 0, 0);
+  /* one instantiation per (sink, list), each a function of its own rather than four bodies in
+   * one: the one-node renderer's has neither test */
+  if (sink && zbuf->active) render_loop_sink_listed(setup, tris, count, zbuf, sink, stats);
+  else if (sink) render_loop_sink(setup, tris, count, zbuf, sink, stats);
+  else if (zbuf->active) render_loop_listed(setup, tris, count, zbuf, stats);
+  else render_loop_plain(setup, tris, count, zbuf, stats);
 }
