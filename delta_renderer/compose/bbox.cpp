@@ -21,6 +21,28 @@ void bbox_scan_parts(const pixel_t* zbuf, const RegionMap* map, BBox* boxes) {
   }
 }
 
+int bbox_list_parts(const uint32_t* active, int64_t count, const RegionMap* map, BBox* boxes) {
+  int nodes = map->rows * map->cols;
+  for (int n = 0; n < nodes; n++) boxes[n] = bbox_empty();
+  const uint32_t screen = (uint32_t)((int64_t)map->width * map->height);
+  /* the row without a division: (t + 1/2) / w lies at least 1/(2w) from an integer, and the
+   * double product's rounding, below 2^-52 t / w <= 2^-52 h, is less while w h < 2^51 */
+  const double inv_w = 1.0 / map->width;
+  const int32_t w = map->width;
+  for (int64_t k = 0; k < count; k++) {
+    const uint32_t t = active[k];
+    if (t >= screen) return -1;
+    const int32_t y = (int32_t)(((double)t + 0.5) * inv_w);
+    const int32_t x = (int32_t)t - y * w;
+    BBox* b = &boxes[map->owner[t]];
+    b->x0 = x < b->x0 ? x : b->x0;
+    b->x1 = x > b->x1 ? x : b->x1;
+    b->y0 = y < b->y0 ? y : b->y0;
+    b->y1 = y > b->y1 ? y : b->y1;
+  }
+  return 0;
+}
+
 BBox bbox_of_runs(const PixelRun* runs, int32_t count, int width) {
   BBox b = bbox_empty();
   for (int32_t k = 0; k < count; k++) {
@@ -40,7 +62,7 @@ BBox bbox_of_runs(const PixelRun* runs, int32_t count, int width) {
   return b;
 }
 
-enum StripMode { STRIP_COUNT, STRIP_PACK, STRIP_UNPACK_MIN };
+enum StripMode { STRIP_COUNT, STRIP_PACK, STRIP_UNPACK_MIN, STRIP_CLEAR };
 
 /* Walks the strips of box inside runs in order; one walker, so sender and receiver agree. */
 static int64_t strip_walk(const PixelRun* runs, int32_t count, int width, BBox box, int mode,
@@ -63,6 +85,8 @@ static int64_t strip_walk(const PixelRun* runs, int32_t count, int width, BBox b
       } else if (mode == STRIP_UNPACK_MIN) {
         const pixel_t* s = in + n - a;
         for (int32_t t = a; t < b; t++) dst_image[t] = pixel_min(dst_image[t], s[t]);
+      } else if (mode == STRIP_CLEAR) {
+        for (int32_t t = a; t < b; t++) dst_image[t] = PIXEL_EMPTY;
       }
       n += b - a;
     }
@@ -82,4 +106,8 @@ int64_t bbox_pack_strips(const pixel_t* zbuf, const PixelRun* runs, int32_t coun
 int64_t bbox_unpack_strips_min(pixel_t* zbuf, const PixelRun* runs, int32_t count, int width,
                                BBox box, const pixel_t* in) {
   return strip_walk(runs, count, width, box, STRIP_UNPACK_MIN, 0, zbuf, 0, in);
+}
+
+int64_t bbox_clear_strips(pixel_t* zbuf, const PixelRun* runs, int32_t count, int width, BBox box) {
+  return strip_walk(runs, count, width, box, STRIP_CLEAR, 0, zbuf, 0, 0);
 }

@@ -35,6 +35,9 @@ static inline BBox bbox_intersect(BBox a, BBox b) {
 
 /* The bounding box of each node's final part of the local image, one pass (num_nodes boxes). */
 void bbox_scan_parts(const pixel_t* zbuf, const RegionMap* map, BBox* boxes);
+/* The same boxes from the image's active pixels, active[0, count) (each a pixel index, any
+ * order; a renderer's list): O(active). 0, or -1 when an index is off the screen. */
+int bbox_list_parts(const uint32_t* active, int64_t count, const RegionMap* map, BBox* boxes);
 
 /* The box of all pixels of runs (where a portion can have pixels at all). */
 BBox bbox_of_runs(const PixelRun* runs, int32_t count, int width);
@@ -47,5 +50,7 @@ int64_t bbox_pack_strips(const pixel_t* zbuf, const PixelRun* runs, int32_t coun
 /* Depth-composite packed strips into zbuf; returns pixels composed. */
 int64_t bbox_unpack_strips_min(pixel_t* zbuf, const PixelRun* runs, int32_t count, int width,
                                BBox box, const pixel_t* in);
+/* Reset box's strips inside runs to PIXEL_EMPTY (what unpacking them wrote); returns pixels. */
+int64_t bbox_clear_strips(pixel_t* zbuf, const PixelRun* runs, int32_t count, int width, BBox box);
 
 #endif

@@ -37,6 +37,11 @@ int compose_scheme_overlaps_rendering(int scheme) {
   return scheme == SCHEME_DPFS || scheme == SCHEME_DPFSL;
 }
 
+int compose_scheme_clears_written(int scheme) {
+  return scheme == SCHEME_PPB || scheme == SCHEME_DPF || scheme == SCHEME_DPFL || scheme == SCHEME_DPFS ||
+         scheme == SCHEME_DPFSL;
+}
+
 void compose_options_default(ComposeOptions* opt) {
   memset(opt, 0, sizeof *opt);
   opt->scheme = SCHEME_DPFSL;
@@ -66,6 +71,7 @@ void compose_counters_add(ComposeCounters* t, const ComposeCounters* p) {
   }
   t->polls += p->polls;
   t->pixels_scanned += p->pixels_scanned;
+  t->pixels_queued += p->pixels_queued;
   t->pixels_converted += p->pixels_converted;
 }
 
@@ -132,7 +138,8 @@ static int init_portions(ComposeContext* ctx) {
     ctx->send_pixels = (pixel_t*)malloc((size_t)(portion + 2) * sizeof(pixel_t));
     ctx->part_boxes = (BBox*)malloc((size_t)ctx->num_nodes * sizeof(BBox));
     ctx->ring_boxes = (BBox*)malloc((size_t)ring * sizeof(BBox));
-    if (!ctx->send_pixels || !ctx->part_boxes || !ctx->ring_boxes) return -1;
+    ctx->ppb_strips = (PpbStrips*)malloc((size_t)(opt->rows + opt->cols) * sizeof(PpbStrips));
+    if (!ctx->send_pixels || !ctx->part_boxes || !ctx->ring_boxes || !ctx->ppb_strips) return -1;
   }
   return 0;
 }
@@ -155,7 +162,11 @@ static int init_dpf_queues(ComposeContext* ctx) {
   ctx->queue_store = (unsigned char*)sparse_buffer_alloc((size_t)ctx->queue_store_bytes);
   ctx->queue_phase1 = (PixelQueue*)calloc((size_t)opt->rows, sizeof(PixelQueue));
   ctx->queue_phase2 = (PixelQueue*)calloc((size_t)opt->cols, sizeof(PixelQueue));
-  if (!ctx->queue_store || !ctx->queue_phase1 || !ctx->queue_phase2) return -1;
+  /* what phase 1 can fill on the row neighbours' parts: their pixels (pages only where used) */
+  const int64_t fresh = ctx->map.row_sets[ctx->my_row].pixels - ctx->map.node_sets[ctx->my_node].pixels;
+  ctx->dpf_fresh_capacity = fresh + 1;
+  ctx->dpf_fresh = (uint32_t*)sparse_buffer_alloc((size_t)ctx->dpf_fresh_capacity * sizeof(uint32_t));
+  if (!ctx->queue_store || !ctx->queue_phase1 || !ctx->queue_phase2 || !ctx->dpf_fresh) return -1;
   int64_t at = 0;
   for (int i = 0; i < opt->rows; i++) {
     if (i == ctx->my_row) continue;
@@ -282,6 +293,8 @@ void compose_free(ComposeContext* ctx) {
   free(ctx->ring_boxes);
   for (int k = 0; k < 2; k++) pmb_free(&ctx->msg_recv[k]);
   sparse_buffer_free(ctx->queue_store, (size_t)ctx->queue_store_bytes);
+  sparse_buffer_free(ctx->dpf_fresh, (size_t)ctx->dpf_fresh_capacity * sizeof(uint32_t));
+  free(ctx->ppb_strips);
   free(ctx->queue_phase1);
   free(ctx->queue_phase2);
   for (int b = 0; b < DPFS_RING; b++) {
@@ -299,6 +312,15 @@ void compose_free(ComposeContext* ctx) {
   free(ctx->remote_mask);
   free(ctx->audit_stamp);
   memset(ctx, 0, sizeof *ctx);
+}
+
+int64_t compose_clear_runs(pixel_t* zbuf, const PixelRun* runs, int32_t count) {
+  int64_t n = 0;
+  for (int32_t k = 0; k < count; k++) {
+    for (int32_t t = runs[k].begin; t < runs[k].end; t++) zbuf[t] = PIXEL_EMPTY;
+    n += runs[k].end - runs[k].begin;
+  }
+  return n;
 }
 
 void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels) {

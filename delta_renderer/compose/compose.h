@@ -50,6 +50,10 @@ const char* compose_scheme_list(void);            /* "bs, pp, ..., direct": ever
 int compose_scheme_parse(const char* name);       /* SCHEME_*, or -1 */
 int compose_scheme_layout(int scheme);            /* REGION_* of its final regions */
 int compose_scheme_overlaps_rendering(int scheme); /* 1 for DPFS and DPFSL */
+/* 1 for the schemes that can name every local pixel their composition writes (PPB, DPF, DPFL,
+ * DPFS, DPFSL: compose_clear_written), so that a renderer listing its own writes may clear the
+ * Z-buffer by what was written instead of the screen. */
+int compose_scheme_clears_written(int scheme);
 
 #define COMPOSE_DEFAULT_BUFFER_BYTES 4096   /* §4.7: A- and B-type buffers of 4 KB */
 #define COMPOSE_DEFAULT_POLL_EVERY 30       /* §4.7: check for messages every n = 30 triangles */
@@ -89,7 +93,11 @@ struct ComposeCounters {
   int64_t duplicate_pixels[COMPOSE_PHASES]; /* audit only: positions sent twice in a phase */
   int64_t polls;                  /* DPFS: checks for incoming messages while rendering */
   int64_t pixels_scanned;         /* local pixels inspected before composition (PPB's boxes,
-                                     DPF's active-pixel queues) */
+                                     DPF's active-pixel queues) when no active-pixel list came
+                                     with the image (compose_frame_listed): every pixel looked at */
+  int64_t pixels_queued;          /* active pixels taken from the list instead (DPF, DPFL: its
+                                     owner found, queued unless this node's; PPB: its part's box
+                                     grown): the same pre-processing, O(active) */
   int64_t pixels_converted;       /* pixels packed into or read out of a compact layout (the
                                      quantised depth's integer to and from the key's float) */
 };
@@ -130,6 +138,13 @@ struct DpfsOutBuffer {
 enum ComposeCostEvent { COMPOSE_COST_CHARGE = 0, COMPOSE_COST_COUNTERS_CLEARED = 1 };
 typedef void (*ComposeCostHook)(void* user, int event);
 
+/* PPB: one received box's strips, inside runs[0, count) (compose_clear_written resets them) */
+struct PpbStrips {
+  const PixelRun* runs;
+  int32_t count;
+  BBox box;
+};
+
 /* radix-k and 2-3 swap: one piece of a step (span_exchange.h), zbuf[begin, end) to or from node */
 struct SpanPiece {
   int32_t node;
@@ -169,6 +184,13 @@ struct ComposeContext {
   DpfsFrameState dpfs;          /* DPFS: this frame's receives */
   int32_t* node_row;            /* per node, its mesh row and column (no division per pixel) */
   int32_t* node_col;
+  /* what the last frame's composition wrote into the local image (compose_clear_written) */
+  int wrote_own;                /* DPF, DPFS: its final region was composed into */
+  uint32_t* dpf_fresh;          /* DPF: positions of a row neighbour's part that phase 1 filled */
+  int64_t dpf_fresh_count;      /*   where nothing was drawn */
+  int64_t dpf_fresh_capacity;   /*   (those parts' pixels, + 1) */
+  PpbStrips* ppb_strips;        /* PPB: every box received (rows - 1 + cols - 1) */
+  int ppb_strip_count;
   uint32_t* audit_stamp;        /* audit: per pixel, the last (frame, phase) it was sent in */
   uint32_t audit_epoch;
   ComposeCounters counters;     /* this frame (cleared by every compose_frame) */
@@ -186,16 +208,34 @@ void compose_free(ComposeContext* ctx);
 void compose_frame(ComposeContext* ctx, pixel_t* zbuf);
 /* The same, telling when the scheme's pre-processing (PPB's boxes) ended: that part is Rend. */
 void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at);
+/* The same, given the image's active pixels: active[0, count) holds the index of every pixel
+ * of zbuf that is not PIXEL_EMPTY, each once, in any order (a renderer's list: render.h's
+ * ZBuffer::active). DPF, DPFL and PPB build their queues and boxes from it (pixels_queued), as
+ * §4.5's renderer fills the queues while it draws, instead of scanning the screen; the others
+ * do not need it. active NULL: the scan (pixels_scanned), as compose_frame_split. */
+void compose_frame_listed(ComposeContext* ctx, pixel_t* zbuf, const uint32_t* active, int64_t count,
+                          double* prepared_at);
+/* Resets to PIXEL_EMPTY every pixel of zbuf that the last frame's composition (compose_frame*
+ * or compose_dpfs_frame, on this zbuf) wrote, and returns how many it reset: DPF and DPFL the
+ * final region and what phase 1 filled on row neighbours' parts, PPB every received box's
+ * strips, DPFS and DPFSL the final region; a scheme that cannot name them (BS, PP, direct,
+ * radix-k, 2-3 swap) resets the whole screen. With the renderer's own writes reset too (its
+ * list), zbuf is empty again. A second call before the next frame resets nothing. */
+int64_t compose_clear_written(ComposeContext* ctx, pixel_t* zbuf);
 
 /* The schemes (one file each). */
 void compose_bs(ComposeContext* ctx, pixel_t* zbuf);
 void compose_pp(ComposeContext* ctx, pixel_t* zbuf);
-void compose_ppb_prepare(ComposeContext* ctx, const pixel_t* zbuf); /* the bounding boxes */
+/* the bounding boxes, from the active list (or NULL: a scan of the screen) */
+void compose_ppb_prepare(ComposeContext* ctx, const pixel_t* zbuf, const uint32_t* active, int64_t count);
 void compose_ppb(ComposeContext* ctx, pixel_t* zbuf);
-/* DPF and DPFL (the map differs): prepare builds the active-pixel queues from the local image
- * (the "pre-processing for composition" §5 counts in Rend), compose_dpf sends them. */
-void compose_dpf_prepare(ComposeContext* ctx, const pixel_t* zbuf);
+int64_t compose_ppb_clear_written(ComposeContext* ctx, pixel_t* zbuf);
+/* DPF and DPFL (the map differs): prepare builds the active-pixel queues from the active list
+ * (or NULL: a scan of the pixels this node does not own; the "pre-processing for composition"
+ * §5 counts in Rend), compose_dpf sends them. */
+void compose_dpf_prepare(ComposeContext* ctx, const pixel_t* zbuf, const uint32_t* active, int64_t count);
 void compose_dpf(ComposeContext* ctx, pixel_t* zbuf);
+int64_t compose_dpf_clear_written(ComposeContext* ctx, pixel_t* zbuf);
 /* The modern schemes (one file each, each naming its source). */
 void compose_direct(ComposeContext* ctx, pixel_t* zbuf);
 void compose_radixk(ComposeContext* ctx, pixel_t* zbuf);
@@ -211,6 +251,9 @@ typedef void (*ComposeRenderChunk)(void* user, int64_t first, int64_t count, pix
 void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
                         ComposeRenderChunk render_chunk, void* user, double* rend_end);
 void compose_dpfs_emit(ComposeContext* ctx, uint32_t pixel_index, pixel_t key);
+int64_t compose_dpfs_clear_written(ComposeContext* ctx, pixel_t* zbuf);
+/* Resets the pixels of runs[0, count) to PIXEL_EMPTY; returns how many (compose_clear_written). */
+int64_t compose_clear_runs(pixel_t* zbuf, const PixelRun* runs, int32_t count);
 
 static inline void compose_charge(ComposeContext* ctx) {
   if (ctx->cost_hook) ctx->cost_hook(ctx->cost_user, COMPOSE_COST_CHARGE);

@@ -5,7 +5,15 @@
  *
  * Before composition each node puts its active pixels that it does not own into active-pixel
  * queues (pixel_queue.h): one per other row of its column (phase 1) and one per other node of
- * its row (phase 2). §5 counts this pre-processing in Rend.
+ * its row (phase 2). §5 counts this pre-processing in Rend. §4.5's renderer puts a pixel into
+ * its owner's queue as it is rendered; here the rasteriser lists each pixel it draws first
+ * (render.h's ZBuffer::active) and the queues are built from that list once the frame is drawn,
+ * in O(active pixels) and in the order drawn (the composition is the unsigned minimum, so no
+ * order changes a bit). An image that comes without a list (sub-images from files, a caller's
+ * buffers) is scanned instead: every pixel this node does not own.
+ * What the composition writes into the local image is its final region and, in phase 1, the
+ * positions of row neighbours' parts where nothing was drawn (listed as they fill), so a
+ * tracked Z-buffer is cleared by those and the renderer's list (compose_dpf_clear_written).
  * Phase 1 (y, within the column, r - 1 steps): in step j a node sends its queue for the node j
  * rows below (wrapping) straight to it and receives from the node j rows above, so every step
  * is a shift of the sub-ring and no two messages of a step share a link (§4.5's contention-free
@@ -61,7 +69,10 @@ PIXEL_WIRE_INLINE int64_t dpf_take_phase1_pixels(ComposeContext* ctx, pixel_t* z
       if (ctx->node_row[o] != ctx->my_row)
         compose_fatal(type, node, "pixel %u is node %d's, in another mesh row: no phase-1 pixel of this node", t, o);
       if (zbuf[t] == PIXEL_EMPTY) {
+        /* an empty key would leave the position empty, to be queued again past the queue's room */
+        if (key == PIXEL_EMPTY) compose_fatal(type, node, "pixel %u is empty: no active pixel", t);
         pixel_queue_append(&ctx->queue_phase2[ctx->node_col[o]], t, key);
+        ctx->dpf_fresh[ctx->dpf_fresh_count++] = t;
         queued++;
       }
     }
@@ -169,21 +180,64 @@ static void dpf_queue_runs(ComposeContext* ctx, const pixel_t* zbuf, const Pixel
   if (q->layout != PIXEL_WIRE_F32) ctx->counters.pixels_converted += packed;
 }
 
-void compose_dpf_prepare(ComposeContext* ctx, const pixel_t* zbuf) {
-  const int r = ctx->opt.rows, c = ctx->opt.cols, i = ctx->my_row, jc = ctx->my_col;
-  for (int k = 0; k < r; k++) {
-    if (k == i) continue;
-    PixelQueue* q = &ctx->queue_phase1[k];
-    pixel_queue_reset(q);
-    dpf_queue_runs(ctx, zbuf, region_row_runs(&ctx->map, k), ctx->map.row_sets[k].count, q, 0);
+/* Appends each listed active pixel to its owner's queue: phase 1's for another mesh row, phase
+ * 2's for another node of this row, none for this node's own. */
+static void dpf_queue_listed(ComposeContext* ctx, const pixel_t* zbuf, const uint32_t* active, int64_t count) {
+  const uint32_t stamp = ctx->audit_epoch;
+  const int me = ctx->my_node, my_row = ctx->my_row;
+  const int32_t* owner = ctx->map.owner;
+  const uint32_t screen = (uint32_t)ctx->screen_pixels;
+  int64_t packed = 0;
+  for (int64_t k = 0; k < count; k++) {
+    const uint32_t t = active[k];
+    if (t >= screen) compose_fatal(-1, -1, "active pixel %u is off the %u-pixel screen", t, screen);
+    const int o = owner[t];
+    if (o == me) continue;
+    const int row = ctx->node_row[o];
+    if (row != my_row) {
+      if (ctx->audit_stamp) { /* phase 2's queues are audited when they go */
+        if (ctx->audit_stamp[t] == stamp) ctx->counters.duplicate_pixels[0]++;
+        ctx->audit_stamp[t] = stamp;
+      }
+      pixel_queue_append(&ctx->queue_phase1[row], t, zbuf[t]);
+    } else {
+      pixel_queue_append(&ctx->queue_phase2[ctx->node_col[o]], t, zbuf[t]);
+    }
+    packed++;
   }
+  ctx->counters.pixels_queued += count;
+  ctx->counters.bytes_packed += packed * (int64_t)pixel_wire_bytes(ctx->opt.pixel_layout);
+  if (ctx->opt.pixel_layout != PIXEL_WIRE_F32) ctx->counters.pixels_converted += packed;
+}
+
+void compose_dpf_prepare(ComposeContext* ctx, const pixel_t* zbuf, const uint32_t* active, int64_t count) {
+  const int r = ctx->opt.rows, c = ctx->opt.cols, i = ctx->my_row, jc = ctx->my_col;
+  ctx->dpf_fresh_count = 0;
+  for (int k = 0; k < r; k++)
+    if (k != i) pixel_queue_reset(&ctx->queue_phase1[k]);
+  for (int j = 0; j < c; j++)
+    if (j != jc) pixel_queue_reset(&ctx->queue_phase2[j]);
+  if (active) {
+    dpf_queue_listed(ctx, zbuf, active, count);
+    return;
+  }
+  for (int k = 0; k < r; k++)
+    if (k != i) dpf_queue_runs(ctx, zbuf, region_row_runs(&ctx->map, k), ctx->map.row_sets[k].count, &ctx->queue_phase1[k], 0);
   for (int j = 0; j < c; j++) {
     if (j == jc) continue;
-    PixelQueue* q = &ctx->queue_phase2[j];
-    pixel_queue_reset(q);
     const int node = i * c + j;
-    dpf_queue_runs(ctx, zbuf, region_node_runs(&ctx->map, node), ctx->map.node_sets[node].count, q, 1);
+    dpf_queue_runs(ctx, zbuf, region_node_runs(&ctx->map, node), ctx->map.node_sets[node].count, &ctx->queue_phase2[j], 1);
   }
+}
+
+int64_t compose_dpf_clear_written(ComposeContext* ctx, pixel_t* zbuf) {
+  int64_t n = 0;
+  if (ctx->wrote_own) n += compose_clear_runs(zbuf, region_node_runs(&ctx->map, ctx->my_node), ctx->map.node_sets[ctx->my_node].count);
+  for (int64_t k = 0; k < ctx->dpf_fresh_count; k++) zbuf[ctx->dpf_fresh[k]] = PIXEL_EMPTY;
+  n += ctx->dpf_fresh_count;
+  ctx->wrote_own = 0;
+  ctx->dpf_fresh_count = 0;
+  return n;
 }
 
 /* The phase-2 queue's values as intermediate Z-buffering left them. */
@@ -223,6 +277,7 @@ static void dpf_refresh(ComposeContext* ctx, const pixel_t* zbuf, PixelQueue* q)
 void compose_dpf(ComposeContext* ctx, pixel_t* zbuf) {
   const int r = ctx->opt.rows, c = ctx->opt.cols;
   const int i = ctx->my_row, jc = ctx->my_col;
+  ctx->wrote_own = ctx->num_nodes > 1; /* alone, nothing comes in */
   for (int j = 1; j < r; j++) {
     int dest_row = (i + j) % r;
     dpf_step(ctx, zbuf, &ctx->queue_phase1[dest_row], (long)dest_row * c + jc, (long)((i - j + r) % r) * c + jc,

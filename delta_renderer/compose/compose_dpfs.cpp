@@ -11,6 +11,10 @@
  * take A-type messages until all r - 1 last ones came, flush the B-type buffers in phase-2
  * order, take B-type messages until all c - 1 last ones came.
  *
+ * What the composition writes into the local image is its final region alone (the rendering
+ * writes every fragment it draws, the remote ones too, for the local depth test), so a tracked
+ * Z-buffer is cleared by the renderer's list and that region (compose_dpfs_clear_written).
+ *
  * No wait can deadlock: NX completes a send whether or not its receiver has posted a receive
  * (DESIGN.md, nx_shim), as long as the receiver is inside some NX call, and every wait here is
  * one. So a node blocks in msgwait wherever the pseudo-code waits, and polls with msgdone
@@ -137,6 +141,7 @@ void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
   const int r = ctx->opt.rows, c = ctx->opt.cols;
   const int i = ctx->my_row, jc = ctx->my_col;
   ctx->dpfs.zbuf = zbuf;
+  ctx->wrote_own = ctx->num_nodes > 1; /* alone, nothing comes in */
   ctx->dpfs.expect[DPFS_RECV_A] = r - 1;
   ctx->dpfs.expect[DPFS_RECV_B] = c - 1;
   ctx->dpfs.lasts[0] = ctx->dpfs.lasts[1] = 0;
@@ -187,4 +192,11 @@ void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
     while (k != i && ctx->dpfs_out_a[k].in_flight > 0) dpfs_wait_oldest(ctx, &ctx->dpfs_out_a[k]);
   for (int k = 0; k < c; k++)
     while (k != jc && ctx->dpfs_out_b[k].in_flight > 0) dpfs_wait_oldest(ctx, &ctx->dpfs_out_b[k]);
+}
+
+int64_t compose_dpfs_clear_written(ComposeContext* ctx, pixel_t* zbuf) {
+  const int me = ctx->my_node;
+  const int64_t n = ctx->wrote_own ? compose_clear_runs(zbuf, region_node_runs(&ctx->map, me), ctx->map.node_sets[me].count) : 0;
+  ctx->wrote_own = 0;
+  return n;
 }

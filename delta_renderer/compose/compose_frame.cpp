@@ -1,6 +1,8 @@
 /* compose_frame.cpp: one frame's composition by the context's scheme (compose.h): the counters
- * cleared, the scheme's pre-processing (Rend's, §5), then the scheme of its own file. The only
- * file that calls the schemes, so a scheme depends on the contract and the contract on no scheme. */
+ * cleared, the scheme's pre-processing (Rend's, §5: from the renderer's active-pixel list when
+ * one came, else a scan), then the scheme of its own file; and the reset of what it wrote. The
+ * only file that calls the schemes, so a scheme depends on the contract and the contract on no
+ * scheme. */
 #include "compose.h"
 #include "nx.h"
 
@@ -32,11 +34,16 @@ void compose_frame(ComposeContext* ctx, pixel_t* zbuf) {
 }
 
 void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at) {
+  compose_frame_listed(ctx, zbuf, NULL, 0, prepared_at);
+}
+
+void compose_frame_listed(ComposeContext* ctx, pixel_t* zbuf, const uint32_t* active, int64_t count,
+                          double* prepared_at) {
   compose_counters_clear(&ctx->counters);
   if (ctx->cost_hook) ctx->cost_hook(ctx->cost_user, COMPOSE_COST_COUNTERS_CLEARED);
   ctx->audit_epoch += 2;
-  if (ctx->opt.scheme == SCHEME_PPB) compose_ppb_prepare(ctx, zbuf);
-  if (ctx->opt.scheme == SCHEME_DPF || ctx->opt.scheme == SCHEME_DPFL) compose_dpf_prepare(ctx, zbuf);
+  if (ctx->opt.scheme == SCHEME_PPB) compose_ppb_prepare(ctx, zbuf, active, count);
+  if (ctx->opt.scheme == SCHEME_DPF || ctx->opt.scheme == SCHEME_DPFL) compose_dpf_prepare(ctx, zbuf, active, count);
   compose_charge(ctx); /* the pre-processing is Rend's (§5) */
   *prepared_at = dclock();
   switch (ctx->opt.scheme) {
@@ -55,5 +62,18 @@ void compose_frame_split(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at
       compose_dpfs_frame(ctx, zbuf, ctx->opt.height, whole_image_chunk, &src, &rend_end);
       break;
     }
+  }
+}
+
+int64_t compose_clear_written(ComposeContext* ctx, pixel_t* zbuf) {
+  switch (ctx->opt.scheme) {
+    case SCHEME_PPB: return compose_ppb_clear_written(ctx, zbuf);
+    case SCHEME_DPF:
+    case SCHEME_DPFL: return compose_dpf_clear_written(ctx, zbuf);
+    case SCHEME_DPFS:
+    case SCHEME_DPFSL: return compose_dpfs_clear_written(ctx, zbuf);
+    default:
+      for (int64_t t = 0; t < ctx->screen_pixels; t++) zbuf[t] = PIXEL_EMPTY;
+      return ctx->screen_pixels;
   }
 }

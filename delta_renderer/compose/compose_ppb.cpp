@@ -2,19 +2,39 @@
  *
  * The steps and portions are PP's (§4.2); each step sends only the bounding box of the
  * portion's active pixels, as the box followed by its packed strips (bbox.h). The boxes come
- * from one pass over the local image before composition (the "pre-processing for composition"
- * that §5 counts in Rend); after that they are kept up to date from the boxes received: the box
- * of a composed portion is the hull of the local box and the incoming one. A box is never
- * bigger than its portion, so PPB never sends more pixels than PP. */
+ * from one pass before composition (the "pre-processing for composition" that §5 counts in
+ * Rend) over the renderer's list of the pixels it drew (render.h's ZBuffer::active: O(active
+ * pixels), bbox_list_parts), or over the whole local image when none came (sub-images from
+ * files, a caller's buffers: bbox_scan_parts); after that they are kept up to date from the
+ * boxes received: the box of a composed portion is the hull of the local box and the incoming
+ * one. A box is never bigger than its portion, so PPB never sends more pixels than PP.
+ * The composition writes exactly the strips of the boxes received, which it keeps, so a
+ * tracked Z-buffer is cleared by those and the renderer's list (compose_ppb_clear_written). */
 #include "compose.h"
 #include "compose_msg_types.h"
 #include "nx.h"
 
 #include <string.h>
 
-void compose_ppb_prepare(ComposeContext* ctx, const pixel_t* zbuf) {
+void compose_ppb_prepare(ComposeContext* ctx, const pixel_t* zbuf, const uint32_t* active, int64_t count) {
+  if (active) {
+    if (bbox_list_parts(active, count, &ctx->map, ctx->part_boxes) != 0)
+      compose_fatal(-1, -1, "an active pixel of the list is off the %lld-pixel screen", (long long)ctx->screen_pixels);
+    ctx->counters.pixels_queued += count;
+    return;
+  }
   bbox_scan_parts(zbuf, &ctx->map, ctx->part_boxes);
   ctx->counters.pixels_scanned += ctx->screen_pixels;
+}
+
+int64_t compose_ppb_clear_written(ComposeContext* ctx, pixel_t* zbuf) {
+  int64_t n = 0;
+  for (int k = 0; k < ctx->ppb_strip_count; k++) {
+    const PpbStrips* s = &ctx->ppb_strips[k];
+    n += bbox_clear_strips(zbuf, s->runs, s->count, ctx->opt.width, s->box);
+  }
+  ctx->ppb_strip_count = 0;
+  return n;
 }
 
 /* One PPB pipeline; boxes[p] is the current box of portion p, updated as portions compose.
@@ -52,6 +72,12 @@ static BBox ppb_ring(ComposeContext* ctx, pixel_t* zbuf, int ring, int my_pos, c
     portion_msg_check(type, got, from, want, prev);
     int64_t m = bbox_unpack_strips_min(zbuf, runs + in->first, in->count, w, in_box,
                                        ctx->recv_pixels + 2);
+    if (!bbox_is_empty(in_box)) { /* what compose_ppb_clear_written resets */
+      PpbStrips* written = &ctx->ppb_strips[ctx->ppb_strip_count++];
+      written->runs = runs + in->first;
+      written->count = in->count;
+      written->box = in_box;
+    }
     boxes[k] = bbox_hull(boxes[k], in_box);
     last_in = in_box;
     c->messages_sent[phase]++;
@@ -71,6 +97,7 @@ void compose_ppb(ComposeContext* ctx, pixel_t* zbuf) {
   const int r = ctx->opt.rows, c = ctx->opt.cols;
   long* ring_nodes = ctx->ring_nodes;
   BBox* ring_boxes = ctx->ring_boxes;
+  ctx->ppb_strip_count = 0;
   for (int i = 0; i < r; i++) {
     ring_nodes[i] = (long)i * c + ctx->my_col;
     ring_boxes[i] = bbox_empty();

@@ -9,6 +9,10 @@
  * PPB never more than PP in either phase, DPF/DPFL phase 1 exactly the active pixels outside the
  * node's phase-1 region, and no pixel twice in a phase. BS on a node count that is not a power
  * of two must be refused by every node with a message saying so.
+ * PPB, DPF and DPFL also run given the image's active pixels as a list (compose_frame_listed),
+ * shuffled, as a renderer's list comes in the order drawn: the same image, no pixel scanned and
+ * every active one queued. After every case, resetting the image's own active pixels and what
+ * compose_clear_written says the composition wrote must leave every pixel empty.
  *
  *   mpirun -np N compose_contract [--big]   (--big adds 512 x 512 screens)
  *   smpirun ... compose_contract_smpi --quick [SCHEME]  (64 and 512 simulated nodes: the default shape and
@@ -42,13 +46,29 @@ static int g_quick = 0;
     }                                                           \
   } while (0)
 
+/* The indices of the active pixels of image, in an order shuffled by seed; returns how many. */
+static int64_t active_list(const pixel_t* image, int64_t z, uint32_t seed, uint32_t* list) {
+  int64_t n = 0;
+  for (int64_t t = 0; t < z; t++)
+    if (image[t] != PIXEL_EMPTY) list[n++] = (uint32_t)t;
+  uint32_t x = seed * 2654435761u + 1u;
+  for (int64_t k = n - 1; k > 0; k--) { /* Fisher-Yates */
+    x = x * 1664525u + 1013904223u;
+    const int64_t j = (int64_t)(x % (uint32_t)(k + 1));
+    const uint32_t v = list[k];
+    list[k] = list[j];
+    list[j] = v;
+  }
+  return n;
+}
+
 static void run_case(int rows, int cols, int scheme, int width, int height, int kind,
-                     int overlapped, int buffer_bytes, int message_bytes) {
+                     int overlapped, int buffer_bytes, int message_bytes, int listed) {
   const int n_nodes = (int)numnodes(), me = (int)mynode();
   char label[160];
-  snprintf(label, sizeof label, "np %d mesh %dx%d %s %dx%d %s%s buf %d msg %d", n_nodes, rows, cols,
+  snprintf(label, sizeof label, "np %d mesh %dx%d %s %dx%d %s%s%s buf %d msg %d", n_nodes, rows, cols,
            compose_scheme_name(scheme), width, height, synth_kind_name(kind),
-           overlapped ? " overlapped" : "", buffer_bytes, message_bytes);
+           overlapped ? " overlapped" : "", listed ? " listed" : "", buffer_bytes, message_bytes);
   g_cases++;
   ComposeOptions opt;
   compose_options_default(&opt);
@@ -79,6 +99,8 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
   const int64_t z = (int64_t)width * height;
   pixel_t* zbuf = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
   pixel_t* ref = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
+  pixel_t* mine = (pixel_t*)malloc((size_t)z * sizeof(pixel_t)); /* this node's image alone */
+  uint32_t* list = (uint32_t*)malloc((size_t)z * sizeof(uint32_t));
   for (int frame = 0; frame < (g_quick ? 1 : 2); frame++) {
     SynthImage img = {kind, (uint32_t)(1000 * frame + 17 * kind + width), width, height, n_nodes};
     for (int64_t t = 0; t < z; t++) ref[t] = zbuf[t] = PIXEL_EMPTY;
@@ -86,8 +108,11 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
     if (check_region)
       for (int n = 0; n < n_nodes; n++) synth_draw(&img, n, 0, synth_items(&img, n), ref, NULL);
     int64_t active_outside_row = 0;
+    for (int64_t t = 0; t < z; t++) mine[t] = PIXEL_EMPTY;
+    synth_draw(&img, me, 0, synth_items(&img, me), mine, NULL);
+    const int64_t active = active_list(mine, z, (uint32_t)(31 * frame + 7 * kind + me), list);
     if (!overlapped) {
-      synth_draw(&img, me, 0, synth_items(&img, me), zbuf, NULL);
+      memcpy(zbuf, mine, (size_t)z * sizeof(pixel_t));
       for (int64_t t = 0; t < z; t++)
         if (zbuf[t] != PIXEL_EMPTY && ctx.map.owner[t] / cols != ctx.my_row) active_outside_row++;
     }
@@ -97,6 +122,9 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
       double rend_end;
       compose_counters_clear(&ctx.counters);
       compose_dpfs_frame(&ctx, zbuf, synth_items(&img, me), synth_draw_chunk, &u, &rend_end);
+    } else if (listed) {
+      double prepared;
+      compose_frame_listed(&ctx, zbuf, list, active, &prepared);
     } else {
       compose_frame(&ctx, zbuf);
     }
@@ -138,6 +166,10 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
             (long long)cn->pixels_sent[0], (long long)active_outside_row);
     CHECK(cn->duplicate_pixels[0] == 0 && cn->duplicate_pixels[1] == 0, "pixels sent twice in a phase: %lld, %lld",
           (long long)cn->duplicate_pixels[0], (long long)cn->duplicate_pixels[1]);
+    if (listed && (scheme == SCHEME_PPB || scheme == SCHEME_DPF || scheme == SCHEME_DPFL))
+      CHECK(cn->pixels_scanned == 0 && cn->pixels_queued == active, "listed: %lld pixels scanned, %lld queued of %lld active",
+            (long long)cn->pixels_scanned, (long long)cn->pixels_queued, (long long)active);
+    if (!listed) CHECK(cn->pixels_queued == 0, "%lld pixels queued with no list", (long long)cn->pixels_queued);
     if (kind == SYNTH_EMPTY && scheme >= SCHEME_DPF)
       CHECK(cn->pixels_sent[0] + cn->pixels_sent[1] == 0, "a sparse scheme sent pixels of an empty frame");
     /* the gather */
@@ -153,12 +185,22 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
       }
       CHECK(bad == 0, "frame %d: gathered image differs in %lld pixels", frame, (long long)bad);
     }
+    /* the clear: this node's own pixels and what the composition says it wrote */
+    for (int64_t k = 0; k < active; k++) zbuf[list[k]] = PIXEL_EMPTY;
+    const int64_t cleared = compose_clear_written(&ctx, zbuf);
+    const int64_t left = compose_count_active(zbuf, z);
+    CHECK(left == 0, "frame %d: %lld pixels left after the clear of what was drawn and composed (%lld reset)", frame,
+          (long long)left, (long long)cleared);
+    if (compose_scheme_clears_written(scheme))
+      CHECK(compose_clear_written(&ctx, zbuf) == 0, "frame %d: a second clear of what was composed reset pixels", frame);
   }
   if (g_quick && me == 0 && getenv("COMPOSE_CONTRACT_TIMES")) {
     printf("%.3f Gcycles: %s\n", (double)__rdtsc() * 1e-9, label); /* SMPI does not virtualise it */
   }
   free(zbuf);
   free(ref);
+  free(mine);
+  free(list);
   gather_free(&gather);
   compose_free(&ctx);
 }
@@ -181,9 +223,12 @@ int main(int argc, char** argv) {
       for (int scheme = 0; scheme < SCHEME_COUNT; scheme++)
         for (int k = 0; k < num_kinds && (only_scheme < 0 || only_scheme == scheme); k++) {
           run_case(shapes[sh][0], shapes[sh][1], scheme, 64, 64, kinds[k], 0, COMPOSE_DEFAULT_BUFFER_BYTES,
-                   COMPOSE_DEFAULT_MESSAGE_BYTES);
+                   COMPOSE_DEFAULT_MESSAGE_BYTES, 0);
           if (compose_scheme_overlaps_rendering(scheme))
-            run_case(shapes[sh][0], shapes[sh][1], scheme, 64, 64, kinds[k], 1, 256, COMPOSE_DEFAULT_MESSAGE_BYTES);
+            run_case(shapes[sh][0], shapes[sh][1], scheme, 64, 64, kinds[k], 1, 256, COMPOSE_DEFAULT_MESSAGE_BYTES, 0);
+          if (k == 0 && (scheme == SCHEME_PPB || scheme == SCHEME_DPF || scheme == SCHEME_DPFL))
+            run_case(shapes[sh][0], shapes[sh][1], scheme, 64, 64, kinds[k], 0, COMPOSE_DEFAULT_BUFFER_BYTES,
+                     COMPOSE_DEFAULT_MESSAGE_BYTES, 1);
         }
   }
   struct { int w, h; } sizes[] = {{64, 64}, {37, 29}, {512, 512}};
@@ -199,14 +244,16 @@ int main(int argc, char** argv) {
           if (sz == 2 && kind != SYNTH_COVER38) continue;
           const int w = sizes[sz].w, h = sizes[sz].h;
           run_case(rows, cols, scheme, w, h, kind, 0, COMPOSE_DEFAULT_BUFFER_BYTES,
-                   COMPOSE_DEFAULT_MESSAGE_BYTES);
+                   COMPOSE_DEFAULT_MESSAGE_BYTES, 0);
           if (scheme == SCHEME_BS && (n_nodes & (n_nodes - 1)) != 0) break; /* refused once is enough */
           if (compose_scheme_overlaps_rendering(scheme)) {
-            run_case(rows, cols, scheme, w, h, kind, 1, COMPOSE_DEFAULT_BUFFER_BYTES, COMPOSE_DEFAULT_MESSAGE_BYTES);
-            if (sz == 1) run_case(rows, cols, scheme, w, h, kind, 1, 64, COMPOSE_DEFAULT_MESSAGE_BYTES);
+            run_case(rows, cols, scheme, w, h, kind, 1, COMPOSE_DEFAULT_BUFFER_BYTES, COMPOSE_DEFAULT_MESSAGE_BYTES, 0);
+            if (sz == 1) run_case(rows, cols, scheme, w, h, kind, 1, 64, COMPOSE_DEFAULT_MESSAGE_BYTES, 0);
           }
+          if (scheme == SCHEME_PPB || scheme == SCHEME_DPF || scheme == SCHEME_DPFL)
+            run_case(rows, cols, scheme, w, h, kind, 0, COMPOSE_DEFAULT_BUFFER_BYTES, COMPOSE_DEFAULT_MESSAGE_BYTES, 1);
           if ((scheme == SCHEME_DPF || scheme == SCHEME_DPFL) && sz == 1)
-            run_case(rows, cols, scheme, w, h, kind, 0, COMPOSE_DEFAULT_BUFFER_BYTES, 64);
+            for (int l = 0; l <= 1; l++) run_case(rows, cols, scheme, w, h, kind, 0, COMPOSE_DEFAULT_BUFFER_BYTES, 64, l);
         }
         if (scheme == SCHEME_BS && (n_nodes & (n_nodes - 1)) != 0) break;
       }
