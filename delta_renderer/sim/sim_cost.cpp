@@ -28,6 +28,7 @@
 #define GAMMA_S 0.58e-6            /* §4.3: depth comparison and colour assignment per pixel */
 #define COPY_S_PER_BYTE 0.025e-6   /* i860 memory copy: 8 bytes in 8 cycles, 40 MB/s */
 #define SCAN_S_PER_PIXEL 0.2e-6    /* load an 8-byte pixel, test it, update a box: 8 cycles */
+#define QUEUE_S_PER_PIXEL 0.2e-6   /* load the key, find its owner, append: an assumption, to be fitted */
 #define POLL_S 2.0e-6              /* §5: each msgdone() adds about 2 us on the Delta */
 /* A pixel packed into or read out of a compact layout (pixel.h, --depth 24 / 16): the depth's
  * float to its integer or back (fix/float conversion on the i860's FP unit) and the shifts and
@@ -64,7 +65,8 @@ double sim_cost_compose_seconds(const ComposeCounters* d) {
   double extra = (double)d->bytes_unpacked - 8.0 * (double)d->pixels_composed;
   if (extra < 0) extra = 0;
   return GAMMA_S * (double)d->pixels_composed + COPY_S_PER_BYTE * ((double)d->bytes_packed + extra) +
-         SCAN_S_PER_PIXEL * (double)d->pixels_scanned + POLL_S * (double)d->polls +
+         SCAN_S_PER_PIXEL * (double)d->pixels_scanned + QUEUE_S_PER_PIXEL * (double)d->pixels_queued +
+         POLL_S * (double)d->polls +
          CONVERT_S * (double)d->pixels_converted;
 }
 
@@ -102,6 +104,7 @@ void sim_charge(SimCharge* s) {
     d.subpixel_discarded = r->subpixel_discarded - s->render_seen.subpixel_discarded;
     d.fragments = r->fragments - s->render_seen.fragments;
     d.fragments_written = r->fragments_written - s->render_seen.fragments_written;
+    d.pixels_cleared = r->pixels_cleared - s->render_seen.pixels_cleared; /* not charged (yet) */
     if (d.triangles_in || d.fragments) {
       double t, f;
       sim_cost_render_cycles(&d, s->lights, &t, &f);
@@ -122,6 +125,7 @@ void sim_charge(SimCharge* s) {
     d.bytes_packed = c->bytes_packed - p->bytes_packed;
     d.bytes_unpacked = c->bytes_unpacked - p->bytes_unpacked;
     d.pixels_scanned = c->pixels_scanned - p->pixels_scanned;
+    d.pixels_queued = c->pixels_queued - p->pixels_queued;
     d.polls = c->polls - p->polls;
     d.pixels_converted = c->pixels_converted - p->pixels_converted;
     double cs = sim_cost_compose_seconds(&d);

@@ -9,8 +9,11 @@
  *     the calibrated factor `fragment`; at 40 MHz;
  *   - composition (§4) from ComposeCounters at constants that are not fitted: gamma = 0.58 us
  *     per composed pixel (§4.3), an i860 memory copy per byte packed, a scan per pixel
- *     inspected (PPB's boxes, DPF's active pixels), 2 us per msgdone poll (§5), and 0.15 us
- *     per pixel converted to or from a compact wire layout (--depth 24 / 16, pixel.h).
+ *     inspected (PPB's boxes, DPF's active pixels, where no active-pixel list came with the
+ *     image), as much per active pixel taken from the renderer's list instead (its owner's
+ *     queue or box), 2 us per msgdone poll (§5), and 0.15 us per pixel converted to or from a
+ *     compact wire layout (--depth 24 / 16, pixel.h). The Z-buffer's clear
+ *     (RenderStats::pixels_cleared) is counted but not charged yet.
  * Not modelled: the configurable renderer (delta_render --accurate and the other trade options,
  * accuracy_render.h) is charged the fast pipeline's cycles for the same counts, although it
  * computes in double and lights per pixel; a simulated run with those options times the fast

@@ -21,16 +21,19 @@ int64_t peak_memory_bytes(void) {
   return (int64_t)ru.ru_maxrss * 1024;
 }
 
-static void json_counters(FILE* f, const ComposeCounters* c) {
+/* The composition's counters; beside its pre-processing's (scanned or queued), the frame's
+ * clear (RenderStats::pixels_cleared), the other per-pixel cost around the image. */
+static void json_counters(FILE* f, const ComposeCounters* c, int64_t pixels_cleared) {
   fprintf(f,
           "\"active_pixels\": %lld, \"pixels_composed\": %lld, \"bytes_packed\": %lld, \"bytes_unpacked\": %lld, "
           "\"messages_sent\": [%lld, %lld], \"bytes_sent\": [%lld, %lld], \"pixels_sent\": [%lld, %lld], "
-          "\"messages_received\": [%lld, %lld], \"polls\": %lld, \"pixels_scanned\": %lld",
+          "\"messages_received\": [%lld, %lld], \"polls\": %lld, \"pixels_scanned\": %lld, \"pixels_queued\": %lld, "
+          "\"pixels_cleared\": %lld",
           (long long)c->active_pixels, (long long)c->pixels_composed, (long long)c->bytes_packed,
           (long long)c->bytes_unpacked, (long long)c->messages_sent[0], (long long)c->messages_sent[1],
           (long long)c->bytes_sent[0], (long long)c->bytes_sent[1], (long long)c->pixels_sent[0],
           (long long)c->pixels_sent[1], (long long)c->messages_received[0], (long long)c->messages_received[1],
-          (long long)c->polls, (long long)c->pixels_scanned);
+          (long long)c->polls, (long long)c->pixels_scanned, (long long)c->pixels_queued, (long long)pixels_cleared);
 }
 
 /* The rendering counts the cost model charges (sim_cost.cpp), and what it charged. */
@@ -78,7 +81,7 @@ int write_report(const char* path, const RunSummary* s, const double* frame_max,
       const NodeFrameRecord* r = records + (int64_t)k * s->nodes + n;
       fprintf(f, "      {\"node\": %d, \"rend_s\": %.9f, \"comp_s\": %.9f, \"gather_s\": %.9f, \"triangles\": %lld, ",
               n, r->rend, r->comp, r->gather, (long long)r->triangles);
-      json_counters(f, &r->counters);
+      json_counters(f, &r->counters, r->render.pixels_cleared);
       json_render_and_charges(f, r);
       fprintf(f, "}%s\n", n + 1 < s->nodes ? "," : "");
     }
