@@ -102,6 +102,7 @@ struct SortlastRun {
   SimCostScales scales;
   SimCharge sim;
   int png_pending;             /* node 0: picture holds the last frame's PNG, not yet written */
+  int list_failed;             /* --check: the frame's active-pixel list missed a drawn pixel */
   uint8_t background[3];       /* the scene's, as the gathered picture's bytes */
 };
 
@@ -205,6 +206,9 @@ static int run_allocate(SortlastRun* r) {
   }
   const RenderSettings* settings = &r->settings;
   if (!failed && zbuf_alloc(&r->zbuf, settings->width, settings->height, err, errlen) != 0) failed = 1;
+  /* the schemes that name what they write get the rasteriser's list of what it drew: their
+   * pre-processing takes it instead of a scan, and the clear resets only those (frame_clear) */
+  if (!failed && compose_scheme_clears_written(so->scheme) && zbuf_track(&r->zbuf, err, errlen) != 0) failed = 1;
   if (!failed && (so->dump_dir[0] || (so->check && me == 0)) &&
       zbuf_alloc(&r->aux, settings->width, settings->height, err, errlen) != 0)
     failed = 1;
@@ -290,10 +294,20 @@ static int64_t frame_render_compose(SortlastRun* r, RenderStats* stats, double t
   render_triangles(&r->setup, r->local.tris, (long)r->local.num_triangles, &r->zbuf, NULL, stats);
   sim_charge(&r->sim);
   double t1 = dclock();
-  /* counting active pixels is bookkeeping, kept out of both figures */
-  int64_t active = compose_count_active(r->zbuf.pixels, (int64_t)r->settings.width * r->settings.height);
+  /* counting active pixels is bookkeeping, kept out of both figures; a tracked buffer's list has
+   * the count (--check makes sure: a pixel drawn but not listed would be lost to DPF's queues) */
+  const ZBuffer* z = &r->zbuf;
+  int64_t active = z->active ? z->active_count : compose_count_active(z->pixels, (int64_t)z->width * z->height);
+  if (z->active && r->so->check) {
+    const int64_t drawn = compose_count_active(z->pixels, (int64_t)z->width * z->height);
+    if (drawn != active) {
+      fprintf(stderr, "%s: --check: node %d: the Z-buffer holds %lld drawn pixels, its active-pixel list %lld\n",
+              r->program, r->me, (long long)drawn, (long long)active);
+      r->list_failed = 1;
+    }
+  }
   double t1b = dclock(), prepared;
-  compose_frame_split(ctx, r->zbuf.pixels, &prepared);
+  compose_frame_listed(ctx, r->zbuf.pixels, z->active, z->active ? z->active_count : 0, &prepared);
   double t2 = dclock();
   *rend = (t1 - t0) + (prepared - t1b);
   *comp = t2 - prepared;
@@ -386,6 +400,17 @@ static int frame_node0_output(SortlastRun* r, int f, const double* fm, const uin
   return frame_failed;
 }
 
+/* Step 9 for the last frame: a tracked buffer resets what the rasteriser listed and what the
+ * composition wrote (compose_clear_written), an untracked one every pixel; returns the pixels
+ * reset. With --check every pixel must be empty after it: *stale gets those that are not. */
+static int64_t frame_clear(SortlastRun* r, int64_t* stale) {
+  int64_t n = zbuf_clear(&r->zbuf);
+  if (r->zbuf.active) n += compose_clear_written(&r->ctx, r->zbuf.pixels);
+  *stale = 0;
+  if (r->so->check) *stale = compose_count_active(r->zbuf.pixels, (int64_t)r->zbuf.width * r->zbuf.height);
+  return n;
+}
+
 /* One frame: every node starts together (the barrier of the frame's timing) and stops here
  * together if anything failed since the last frame (carried_failure). Returns -1 to stop the
  * run, else 0 or 1: whether this frame failed after its last collective (a stray message, a
@@ -394,14 +419,20 @@ static int frame_node0_output(SortlastRun* r, int f, const double* fm, const uin
 static int run_frame(SortlastRun* r, int f, int carried_failure) {
   frame_setup(&r->local, f, r->ropts->frames, &r->settings, &r->setup, r->err, sizeof r->err);
   int frame_failed = 0;
-  zbuf_clear(&r->zbuf);
   RenderStats stats;
   render_stats_clear(&stats);
   compose_counters_clear(&r->ctx.counters);
   sim_charge_frame(&r->sim, &stats, &r->ctx.counters, r->setup.num_lights);
-  if (any_failed(carried_failure)) return -1;
+  /* counted after sim_charge_frame, so that a charge for the clear falls in this frame's Rend */
+  int64_t stale;
+  stats.pixels_cleared = frame_clear(r, &stale);
+  if (stale)
+    fprintf(stderr, "%s: --check: node %d: frame %d: %lld pixels of the last frame left by the Z-buffer's clear\n",
+            r->program, r->me, f, (long long)stale);
+  if (any_failed(carried_failure || stale)) return -1;
   double rend, comp;
   r->ctx.counters.active_pixels = frame_render_compose(r, &stats, dclock(), &rend, &comp);
+  if (r->list_failed) frame_failed = 1; /* the next frame's start ends the run */
   /* the maximum over nodes; as a reduction it also brings every node to the gather together */
   double m[3] = {rend, comp, rend + comp}, work[3];
   gdhigh(m, 3, work);

@@ -150,6 +150,26 @@ if(TARGET delta_sortlast)
                      COMMAND ${SORTLAST} --scene ${COMPOSE_TEST_DIR}/data/three.nff --scheme dpfsl --check --frames 2 --quiet)
   delta_add_mpi_test(NAME compose.check.empty_frame NP 4 TIMEOUT 120
                      COMMAND ${SORTLAST} --scene ${COMPOSE_TEST_DIR}/data/backfacing.nff --scheme ppb --check --frames 2 --quiet)
+  # The pre-processing of PPB, DPF and DPFL takes the rasteriser's list of the pixels it drew,
+  # not the screen (none scanned, every active pixel queued; docs/COMPOSITION.md), 2 ranks.
+  foreach(scheme ppb dpf dpfl)
+    set(report ${CMAKE_CURRENT_BINARY_DIR}/active_list_${scheme}.json)
+    add_test(NAME compose.check.active_list.${scheme}
+             COMMAND ${CMAKE_COMMAND} -DREPORT=${report} -DSCREEN=16384
+                     "-DCMD=${DELTA_MPIEXEC};${DELTA_MPIRUN_FLAGS};-np;2;${SORTLAST};--scene;teapot;--scheme;${scheme};--res;128;--frames;2;--check;--quiet;--report;${report}"
+                     -P ${COMPOSE_TEST_DIR}/active_list_report.cmake)
+    set_tests_properties(compose.check.active_list.${scheme} PROPERTIES TIMEOUT 120 LABELS mpi PROCESSORS 2)
+  endforeach()
+  # The clear of a tracked Z-buffer (what was drawn and what the composition wrote) leaves it as
+  # a full clear would: --check fails a frame on any pixel the clear left, and on any picture
+  # that differs, over 8 frames of the zoom-in; one mesh row (1 x 2) and two rows of three
+  # (2 x 3: phase 1 fills row neighbours' parts).
+  foreach(scheme ppb dpf dpfl dpfs dpfsl)
+    foreach(np 2 6)
+      delta_add_mpi_test(NAME compose.check.clear.${scheme}.np${np} NP ${np} TIMEOUT 120
+                         COMMAND ${SORTLAST} --scene teapot --scheme ${scheme} --res 128 --frames 8 --check --quiet)
+    endforeach()
+  endforeach()
   # bad use: a clear message, a non-zero exit on every rank, no hang
   set(MPI_RUN ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS})
   add_test(NAME compose.bad.bs_on_6
