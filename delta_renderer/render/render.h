@@ -46,6 +46,7 @@ int zbuf_alloc(ZBuffer* zbuf, int width, int height, char* err, size_t errlen);
 /* Tracking on: from now on every render_triangles call lists the pixels it draws first. 0, or
  * -1 with a message (no memory). */
 int zbuf_track(ZBuffer* zbuf, char* err, size_t errlen);
+void zbuf_untrack(ZBuffer* zbuf); /* tracking off, the list freed (zbuf_free does it too) */
 /* Back to an empty buffer; returns the pixels reset (RenderStats::pixels_cleared). Tracking
  * off: every pixel, width * height. On: only the listed ones, and the list emptied; so with
  * tracking on, anything else that wrote into the buffer (a composition: compose.h's

@@ -3,8 +3,39 @@
  * (zbuf_track) is cleared by its list of drawn pixels, so the clear costs what was drawn. */
 #include <stdio.h>
 #include <stdlib.h>
+#include <sys/mman.h>
 
 #include "render.h"
+
+/* The active-pixel list is sized for a full screen and filled from its start, so it is mapped
+ * apart from malloc's heap and only the pages a frame reaches are backed: the simulated Delta's
+ * heap is in 2 MiB huge pages, where 512 nodes' 1 MiB lists of a few thousand pixels each took
+ * 512 MiB (compose/sparse_buffer.h does the same for DPF's queues). Under AddressSanitizer it
+ * stays on the heap, where overruns are caught. */
+#if defined(__SANITIZE_ADDRESS__)
+#define ZBUF_LIST_MAPPED 0
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+#define ZBUF_LIST_MAPPED 0
+#endif
+#endif
+#ifndef ZBUF_LIST_MAPPED
+#define ZBUF_LIST_MAPPED 1
+#endif
+
+static size_t list_bytes(const ZBuffer* zbuf) { return ((size_t)zbuf->width * zbuf->height + 1) * sizeof(uint32_t); }
+
+static uint32_t* list_alloc(size_t bytes) {
+  if (!ZBUF_LIST_MAPPED) return (uint32_t*)malloc(bytes);
+  void* p = mmap(NULL, bytes, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  return p == MAP_FAILED ? NULL : (uint32_t*)p;
+}
+
+static void list_free(uint32_t* list, size_t bytes) {
+  if (!list) return;
+  if (ZBUF_LIST_MAPPED) munmap(list, bytes);
+  else free(list);
+}
 
 int zbuf_alloc(ZBuffer* zbuf, int width, int height, char* err, size_t errlen) {
   zbuf->width = zbuf->height = 0;
@@ -32,8 +63,7 @@ int zbuf_alloc(ZBuffer* zbuf, int width, int height, char* err, size_t errlen) {
 
 int zbuf_track(ZBuffer* zbuf, char* err, size_t errlen) {
   if (zbuf->active) return 0;
-  const size_t n = (size_t)zbuf->width * zbuf->height + 1;
-  zbuf->active = (uint32_t*)malloc(n * sizeof(uint32_t));
+  zbuf->active = list_alloc(list_bytes(zbuf));
   if (!zbuf->active) {
     snprintf(err, errlen, "out of memory for the active-pixel list of a %d x %d Z-buffer", zbuf->width,
              zbuf->height);
@@ -41,9 +71,15 @@ int zbuf_track(ZBuffer* zbuf, char* err, size_t errlen) {
   }
   /* the buffer may hold pixels drawn before tracking began, which no list names */
   zbuf->active_count = 0;
-  const size_t z = n - 1;
+  const size_t z = (size_t)zbuf->width * zbuf->height;
   for (size_t i = 0; i < z; i++) zbuf->pixels[i] = PIXEL_EMPTY;
   return 0;
+}
+
+void zbuf_untrack(ZBuffer* zbuf) {
+  list_free(zbuf->active, list_bytes(zbuf));
+  zbuf->active = NULL;
+  zbuf->active_count = 0;
 }
 
 int64_t zbuf_clear(ZBuffer* zbuf) {
@@ -62,7 +98,7 @@ int64_t zbuf_clear(ZBuffer* zbuf) {
 
 void zbuf_free(ZBuffer* zbuf) {
   free(zbuf->pixels);
-  free(zbuf->active);
+  list_free(zbuf->active, list_bytes(zbuf));
   zbuf->pixels = NULL;
   zbuf->active = NULL;
   zbuf->active_count = 0;

@@ -506,7 +506,7 @@ static void clipping_at(const int R) {
            cases[c].what, covered, expected, unsure, (long long)st.clipped, (long long)st.rejected);
   }
   s.num_triangles = 0;
-  free(zb.active); /* the pixels are mem's */
+  zbuf_untrack(&zb); /* the pixels are mem's */
 }
 
 static void test_clipping(void) {
