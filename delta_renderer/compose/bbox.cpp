@@ -32,6 +32,7 @@ int bbox_list_parts(const uint32_t* active, int64_t count, const RegionMap* map,
   for (int64_t k = 0; k < count; k++) {
     const uint32_t t = active[k];
     if (t >= screen) return -1;
+    if (k + 16 < count) __builtin_prefetch(map->owner + active[k + 16]); /* the map is cold after rendering */
     const int32_t y = (int32_t)(((double)t + 0.5) * inv_w);
     const int32_t x = (int32_t)t - y * w;
     BBox* b = &boxes[map->owner[t]];

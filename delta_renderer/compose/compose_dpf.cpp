@@ -191,6 +191,7 @@ static void dpf_queue_listed(ComposeContext* ctx, const pixel_t* zbuf, const uin
   for (int64_t k = 0; k < count; k++) {
     const uint32_t t = active[k];
     if (t >= screen) compose_fatal(-1, -1, "active pixel %u is off the %u-pixel screen", t, screen);
+    if (k + 16 < count) __builtin_prefetch(owner + active[k + 16]); /* the map is cold after rendering */
     const int o = owner[t];
     if (o == me) continue;
     const int row = ctx->node_row[o];
