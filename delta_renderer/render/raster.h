@@ -157,21 +157,20 @@ static inline __attribute__((always_inline)) void raster_fragment(
   memcpy(&zbits, &z, sizeof zbits);
   const size_t index = (size_t)(zbuf->height - 1 - j) * zbuf->width + i;
   pixel_t* pixel = zbuf->pixels + index;
-  const pixel_t old = *pixel;
   /* 0 <= z < 1 (a negative z has the sign bit and fails too), and not behind the pixel: the
    * colour is worked out only for a fragment that can win */
-  if (zbits < 0x3F800000u && zbits <= (uint32_t)(old >> 32)) {
+  if (zbits < 0x3F800000u && zbits <= (uint32_t)(*pixel >> 32)) {
     const uint32_t r = raster_channel(t->rgb[0][0] * b0 + t->rgb[1][0] * b1 + t->rgb[2][0] * b2);
     const uint32_t g = raster_channel(t->rgb[0][1] * b0 + t->rgb[1][1] * b1 + t->rgb[2][1] * b2);
     const uint32_t bl = raster_channel(t->rgb[0][2] * b0 + t->rgb[1][2] * b1 + t->rgb[2][2] * b2);
     const pixel_t key = ((pixel_t)zbits << 32) | pack_rgba8(r, g, bl, 255);
-    if (key < old) {
-      *pixel = key;
-      (*written)++;
+    if (key < *pixel) {
       if (with_list) {
         list[*listed] = (uint32_t)index;
-        *listed += old == PIXEL_EMPTY;
+        *listed += *pixel == PIXEL_EMPTY;
       }
+      *pixel = key;
+      (*written)++;
       if (with_sink && sink->remote_mask[index]) {
         sink->emit(sink, (uint32_t)index, key);
         (*emitted)++;

@@ -462,17 +462,9 @@ RENDER_INLINE void render_loop(const FrameSetup* setup, const Triangle* tris, lo
 }
 
 #define RENDER_OWN static __attribute__((noinline))
-RENDER_OWN void render_loop_plain(const FrameSetup* setup, const Triangle* tris, long count, ZBuffer* zbuf,
-                                  RenderStats* stats) {
-  render_loop(setup, tris, count, zbuf, 0, stats, 0, 0);
-}
 RENDER_OWN void render_loop_listed(const FrameSetup* setup, const Triangle* tris, long count, ZBuffer* zbuf,
                                    RenderStats* stats) {
   render_loop(setup, tris, count, zbuf, 0, stats, 0, 1);
-}
-RENDER_OWN void render_loop_sink(const FrameSetup* setup, const Triangle* tris, long count, ZBuffer* zbuf,
-                                 PixelSink* sink, RenderStats* stats) {
-  render_loop(setup, tris, count, zbuf, sink, stats, 1, 0);
 }
 RENDER_OWN void render_loop_sink_listed(const FrameSetup* setup, const Triangle* tris, long count, ZBuffer* zbuf,
                                         PixelSink* sink, RenderStats* stats) {
@@ -487,10 +479,16 @@ void render_triangles(const FrameSetup* setup, const Triangle* tris, long count,
     setup->render_fn(setup, tris, count, zbuf, sink, stats);
     return;
   }
-  /* one instantiation per (sink, list), each a function of its own rather than four bodies in
-   * one: the one-node renderer's has neither test */
-  if (sink && zbuf->active) render_loop_sink_listed(setup, tris, count, zbuf, sink, stats);
-  else if (sink) render_loop_sink(setup, tris, count, zbuf, sink, stats);
-  else if (zbuf->active) render_loop_listed(setup, tris, count, zbuf, stats);
-  else render_loop_plain(setup, tris, count, zbuf, stats);
+  /* one instantiation per (sink, list); the two without a list are inlined here as they were
+   * before the list existed (the one-node renderer's has neither test, and its code is the
+   * same: measured as fast, where four bodies in one function or a load of the old key hoisted
+   * out of the depth test cost 1-4% in render_bench), the two with a list are functions */
+  if (zbuf->active) {
+    if (sink) render_loop_sink_listed(setup, tris, count, zbuf, sink, stats);
+    else render_loop_listed(setup, tris, count, zbuf, stats);
+  } else if (sink) {
+    render_loop(setup, tris, count, zbuf, sink, stats, 1, 0);
+  } else {
+    render_loop(setup, tris, count, zbuf, 0, stats, 0, 0);
+  }
 }
