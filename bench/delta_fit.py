@@ -17,8 +17,8 @@ How it fits (docs/SIMULATED_DELTA.md, "The fitted constants"):
      its frame time by (c - c0) x its frame's quantity; a cell is the mean over frames of the mean
      over nodes, as the renderer reports it. That is the model linearised at the point: exact for
      Rend, and for Total exact but for what one node's extra work makes others wait.
-  3. `fit` minimises the squared relative errors of every training cell over the box of the
-     ranges (coordinate descent with golden sections, from the point), for each link rate that
+  3. `fit` minimises the relative errors of every training cell (squared up to 15%, linearly
+     beyond: a Huber loss) over the box of the ranges (coordinate descent with golden sections, from the point), for each link rate that
      has a basis, and keeps the best; `--write` puts the constants into sim_cost_calibration.h.
   4. The sweep is rerun at the fitted point, and the fit again from its basis, until the
      constants stop moving (`iterate` does 1-4; each sweep is about five minutes on two cores).
@@ -66,8 +66,10 @@ RANGES = [
      "(refilling the 8 KB data cache, about 64 us); up to a few of those"),
 ]
 NAMES = [r[0] for r in RANGES]
-# The mesh links' rate (MB/s): 25 is the Delta's channel rate; 4.8 puts all of beta on the wire.
-LINK_RATES = [25.0, 12.0, 8.0, 4.8]
+# The mesh links' rates tried (MB/s): 25 is the Delta's channel rate; 8 puts 60% of beta on the wire
+# (4.8, all of it, is the range's end: its sweeps take twice as long, and on the first basis 8 and 25
+# fitted alike).
+LINK_RATES = [25.0, 8.0]
 LINK_SOURCE = ("the mesh channels ran at about 25 MB/s (the Delta's routing chips); a node reached "
                "only 1 / beta = 4.8 MB/s end to end, so the wire's share of beta lies between "
                "0.04 and 0.21 us/B")
@@ -249,6 +251,16 @@ def model_cells(basis, cells, point):
     return out
 
 
+HUBER = 0.15  # relative errors beyond this count linearly, not squared
+
+
+def loss(e):
+    """Squared within +-HUBER, linear beyond (Huber): the goal is cells within 20%, and a cell the
+    structure cannot reach must not drag the constants away from the cells it can."""
+    a = abs(e)
+    return a * a if a <= HUBER else HUBER * (2 * a - HUBER)
+
+
 def objective(basis, cells, point, skip_row=None):
     vals = model_cells(basis, cells, point)
     s = 0.0
@@ -256,7 +268,7 @@ def objective(basis, cells, point, skip_row=None):
         if skip_row is not None and c[0] == skip_row:
             continue
         e = cell_error(c[2], c[3], v)
-        s += 1e6 if e is None else e * e
+        s += 1e6 if e is None else loss(e)
     return s
 
 
@@ -396,6 +408,11 @@ def write_header(path, point, link, cells, vals, train_path):
     os.replace(tmp, path)
 
 
+def at_bound(name, v):
+    lo, hi = [(r[1], r[2]) for r in RANGES if r[0] == name][0]
+    return min(v - lo, hi - v) <= 1e-3 * (hi - lo)
+
+
 def rounded(point):
     return {k: float("%.6g" % v) for k, v in point.items()}
 
@@ -417,7 +434,7 @@ def cmd_fit(a, cells):
     obj, point, basis, vals = best
     print("\nbest: link %g MB/s" % basis["link_mbps"])
     for k, (name, lo, hi, why) in enumerate(RANGES):
-        edge = " (at its bound)" if point[name] in (lo, hi) else ""
+        edge = " (at its bound)" if at_bound(name, point[name]) else ""
         print("  %-16s %.6g   range %.4g .. %.4g%s" % (name, point[name], lo, hi, edge))
     if a.out:
         with open(a.out, "w") as f:

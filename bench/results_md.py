@@ -237,7 +237,7 @@ def training_section(d, train_path, loo_path):
     out += ["### The fitted constants", "",
             "| constant | fitted | range | meaning and source of the range |", "|---|---|---|---|"]
     for name, lo, hi, why in delta_fit.RANGES:
-        edge = " (its bound)" if point[name] in (lo, hi) else ""
+        edge = " (at its bound)" if delta_fit.at_bound(name, point[name]) else ""
         out.append("| `%s` | %.4g%s | %.4g .. %.4g | %s |" % (name, point[name], edge, lo, hi, why))
     out.append("| link rate | %g MB/s | %g .. %g MB/s | %s |" % (link, min(delta_fit.LINK_RATES),
                                                                max(delta_fit.LINK_RATES), delta_fit.LINK_SOURCE))

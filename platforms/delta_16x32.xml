@@ -17,9 +17,9 @@
     <prop id="smpi/host-speed" value="1Gf"/>
     <prop id="smpi/iprobe" value="1e-8"/>
     <prop id="smpi/lat-factor" value="0:1"/>
-    <prop id="smpi/ois" value="0:7.83e-05:8.5e-08"/>
-    <prop id="smpi/or" value="0:7.83e-05:8.5e-08"/>
-    <prop id="smpi/os" value="0:7.83e-05:8.5e-08"/>
+    <prop id="smpi/ois" value="0:7.83e-05:4.25e-08"/>
+    <prop id="smpi/or" value="0:7.83e-05:4.25e-08"/>
+    <prop id="smpi/os" value="0:7.83e-05:4.25e-08"/>
     <prop id="smpi/reduce" value="binomial"/>
     <prop id="smpi/reduce_scatter" value="mpich"/>
     <prop id="smpi/scatter" value="ompi_binomial"/>
@@ -29,6 +29,6 @@
   </config>
   <cluster id="delta_16x32" prefix="delta_16x32-" suffix="" radical="0-2047" speed="1Gf"
            topology="TORUS" topo_parameters="64,32"
-           bw="25000000Bps" lat="0.05us" sharing_policy="SPLITDUPLEX"
-           loopback_bw="25000000Bps" loopback_lat="0us"/>
+           bw="8000000Bps" lat="0.05us" sharing_policy="SPLITDUPLEX"
+           loopback_bw="8000000Bps" loopback_lat="0us"/>
 </platform>

@@ -12,10 +12,13 @@ swaps that. Node n (row n / c, column n % c) sits at torus position column + 2c 
 The machine model (why each number: docs/SIMULATED_DELTA.md) sits in the platform's <config>,
 so plain `smpirun -platform delta_16x32.xml -hostfile delta_16x32.hosts` gets it:
   one message of L bytes costs os(L) at the sender, the wire, then or(L) at the receiver:
-  os = or = 78.3 us + 0.085 us/B (the NX software, per message and per byte);
-  links 25 MB/s (0.04 us/B) and 50 ns per hop, shared by every message that crosses them;
-  in all alpha + beta L, alpha = 157 us, beta = 0.21 us/B, on an otherwise idle mesh.
-Usage: gen_platforms.py [--out DIR] [--order xy|yx] [--mesh RxC]
+  os = or = 78.3 us + s/2 per byte (the NX software, per message and per byte);
+  links of rate R (1/R per byte) and 50 ns per hop, shared by every message that crosses them,
+  s = 0.21 us/B - 1/R; in all alpha + beta L, alpha = 157 us, beta = 0.21 us/B, on an otherwise
+  idle mesh. R is the fitted SIM_COST_LINK_MBPS of delta_renderer/sim/sim_cost_calibration.h
+  (bench/delta_fit.py; 8 MB/s: 0.125 us/B on the wire, os = or = 0.0425 us/B), 25 MB/s without
+  it, or --link-mbps.
+Usage: gen_platforms.py [--out DIR] [--order xy|yx] [--mesh RxC] [--link-mbps R]
   (no --mesh: the meshes the paper used, 2x4 .. 16x32, and the modern cluster)
 """
 import argparse
