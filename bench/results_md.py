@@ -213,7 +213,7 @@ def training_section(d, train_path, loo_path):
     out = ["## The training set: the fit's cells against the sweep", "",
            "The simulated Delta's free constants are fitted on the training cells only "
            "(`bench/paper_train.json`: Tables 1, 4 and 6 of the paper, Teapot, and the Tree cell of the first "
-           "calibration) by `bench/delta_fit.py` (docs/SIMULATED_DELTA.md, \"The fitted constants\"). Below, each "
+           "calibration) by `bench/delta_fit.py` (docs/SIMULATED_DELTA.md, \"The structure and the fit\"). Below, each "
            "cell against this sweep's figure. A time's error is relative; a Table 4 gain is compared as the "
            "ratio T_new / T_old = 1 - gain it stands for. Table 1 is taken as Teapot's BS and PP Comp. "
            "**%d of %d cells within 20%% (%.0f%%), %d of %d Totals within 15%%.** A `*` marks a cell outside 20%%."
@@ -239,8 +239,8 @@ def training_section(d, train_path, loo_path):
     for name, lo, hi, why in delta_fit.RANGES:
         edge = " (at its bound)" if delta_fit.at_bound(name, point[name]) else ""
         out.append("| `%s` | %.4g%s | %.4g .. %.4g | %s |" % (name, point[name], edge, lo, hi, why))
-    out.append("| link rate | %g MB/s | %g .. %g MB/s | %s |" % (link, min(delta_fit.LINK_RATES),
-                                                               max(delta_fit.LINK_RATES), delta_fit.LINK_SOURCE))
+    out.append("| link rate | %g MB/s | 4.8 .. 25 MB/s (fitted at %s) | %s |" % (
+        link, " and ".join("%g" % r for r in delta_fit.LINK_RATES), delta_fit.LINK_SOURCE))
     out.append("")
     return out
 
