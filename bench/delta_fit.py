@@ -226,11 +226,9 @@ def run_figures(frames, delta):
     return rs / k, ts / k
 
 
-def model_cells(basis, cells, point):
-    delta = [point[k] - basis["point"][k] for k in NAMES]
-    figs = {}
-    for key, frames in basis["runs"].items():
-        figs[key] = run_figures(frames, delta)
+def cell_values(cells, figs):
+    """Each cell's model value from figs, run_key -> (Rend, Total) of a run (None where a run is
+    missing): Comp is Total - Rend, a gain Table 4's (T_old - T_new) / T_old in percent."""
     out = []
     for c in cells:
         w = c[4]
@@ -249,6 +247,12 @@ def model_cells(basis, cells, point):
                 v = f[1] - f[0]
         out.append(v)
     return out
+
+
+def model_cells(basis, cells, point):
+    delta = [point[k] - basis["point"][k] for k in NAMES]
+    figs = {key: run_figures(frames, delta) for key, frames in basis["runs"].items()}
+    return cell_values(cells, figs)
 
 
 HUBER = 0.15  # relative errors beyond this count linearly, not squared

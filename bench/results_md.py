@@ -196,19 +196,9 @@ def training_section(d, train_path, loo_path):
     sys.path.insert(0, os.path.join(ROOT, "bench"))
     import delta_fit
     cells = delta_fit.load_train(train_path)
-    figs = {}
-    for r in d["rows"]:
-        if r.get("distribute", "group-interleave") == "group-interleave":
-            figs[(r["scene"], r["scheme"], r["nodes"])] = r
-    vals = []
-    for c in cells:
-        w = c[4]
-        if w[0] == "gain":
-            o, n = figs.get((w[1], w[2], w[4])), figs.get((w[1], w[3], w[4]))
-            vals.append(None if not o or not n else (o["total_s"] - n["total_s"]) / o["total_s"] * 100)
-        else:
-            r = figs.get((w[1], w[2], w[3]))
-            vals.append(None if not r else r["%s_s" % w[0]])
+    figs = {delta_fit.run_key(r["scene"], r["scheme"], r["nodes"]): (r["rend_s"], r["total_s"])
+            for r in d["rows"] if r.get("distribute", "group-interleave") == "group-interleave"}
+    vals = delta_fit.cell_values(cells, figs)
     ok, n, tot_ok, tot_n = delta_fit.summary(cells, vals)
     out = ["## The training set: the fit's cells against the sweep", "",
            "The simulated Delta's free constants are fitted on the training cells only "

@@ -139,12 +139,17 @@ static double compose_quantities(const ComposeCounters* d, double* q) {
   return GAMMA_S * (double)d->pixels_composed;
 }
 
-double sim_cost_compose_seconds(const ComposeCounters* d, const SimCostModel* m) {
-  double q[SIM_COST_QUANTITIES] = {0};
-  double fixed = compose_quantities(d, q);
+/* Seconds of the composition whose quantities are q, gamma's part being fixed. */
+static double compose_seconds_of(double fixed, const double* q, const SimCostModel* m) {
   /* the sum in the order of the model before the fit (bit-identical figures at its constants) */
   return fixed + m->copy_s_per_byte * q[5] + m->scan_s * q[4] + m->queue_s * q[3] + m->poll_s * q[6] +
          m->message_s * q[7] + m->convert_s * q[8];
+}
+
+double sim_cost_compose_seconds(const ComposeCounters* d, const SimCostModel* m) {
+  double q[SIM_COST_QUANTITIES] = {0};
+  double fixed = compose_quantities(d, q);
+  return compose_seconds_of(fixed, q, m);
 }
 
 void sim_charge_init(SimCharge* s, const SimCostModel* model) {
@@ -215,9 +220,8 @@ void sim_charge(SimCharge* s) {
     }
     d.polls = c->polls - p->polls;
     d.pixels_converted = c->pixels_converted - p->pixels_converted;
-    double cs = sim_cost_compose_seconds(&d, &s->model);
     double q[SIM_COST_QUANTITIES] = {0};
-    compose_quantities(&d, q);
+    double cs = compose_seconds_of(compose_quantities(&d, q), q, &s->model);
     for (int k = 3; k < SIM_COST_QUANTITIES; k++) s->quantity[k] += q[k];
     s->compose_s += cs;
     seconds += cs;
