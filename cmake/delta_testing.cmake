@@ -6,7 +6,16 @@
 #   delta_add_smpi_test(NAME n NP k PLATFORM file.xml [TIMEOUT s] [SMPI_ARGS ...] COMMAND prog args...)
 #       smpirun -np k -platform file.xml prog args... ; added only when the SMPI sub-build exists.
 
-find_program(DELTA_MPIEXEC NAMES mpirun mpiexec)
+find_program(DELTA_MPIEXEC_REAL NAMES mpirun mpiexec)
+# every test's mpirun goes through a wrapper that gives the job its own session directory
+# (cmake/mpirun_private_tmp.sh.in says why)
+set(DELTA_MPIEXEC "")
+if(DELTA_MPIEXEC_REAL)
+  set(DELTA_MPIEXEC ${CMAKE_BINARY_DIR}/mpirun-private-tmp)
+  configure_file(${CMAKE_CURRENT_LIST_DIR}/mpirun_private_tmp.sh.in ${DELTA_MPIEXEC} @ONLY
+                 FILE_PERMISSIONS OWNER_READ OWNER_WRITE OWNER_EXECUTE GROUP_READ GROUP_EXECUTE
+                                  WORLD_READ WORLD_EXECUTE)
+endif()
 find_program(DELTA_SMPIRUN NAMES smpirun)
 set(DELTA_MPIRUN_FLAGS --allow-run-as-root --oversubscribe --mca mpi_yield_when_idle 1
     --mca btl self,vader --bind-to none)
