@@ -328,22 +328,88 @@ void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels
   for (int64_t t = 0; t < pixels; t++) acc[t] = pixel_min(acc[t], subimage[t]);
 }
 
+#define DEPTH_ONE_BITS 0x3f800000u /* 1.0f */
+
 PIXEL_SCREEN_LOOP int64_t compose_keys_from_depth_rgba(const float* depth, const uint8_t* rgba, int64_t pixels,
                                                        pixel_t* out) {
-  /* one branch-free pass (it vectorises); a bad depth is found afterwards, if any was seen */
+  /* blocks with nothing drawn (every depth exactly 1.0, found as compose_keys_listed finds them)
+   * only store PIXEL_EMPTY; the others one branch-free pass each; a bad depth is found
+   * afterwards, if any was seen */
+  enum { BLOCK = 16 };
   uint32_t bad = 0;
-  for (int64_t t = 0; t < pixels; t++) {
-    const float z = depth[t] + 0.0f; /* -0 to +0: the key orders by the bits */
-    bad |= (uint32_t)!(z >= 0.0f && z <= 1.0f); /* NaN too */
-    uint32_t zbits, c;
-    memcpy(&zbits, &z, 4);
-    memcpy(&c, rgba + 4 * t, 4);
-    const pixel_t key = ((pixel_t)zbits << 32) | c;
-    out[t] = z == 1.0f ? PIXEL_EMPTY : key;
+  for (int64_t t0 = 0; t0 < pixels; t0 += BLOCK) {
+    const int64_t t1 = t0 + BLOCK <= pixels ? t0 + BLOCK : pixels;
+    uint32_t other = 0;
+    if (t1 - t0 == BLOCK)
+      for (int i = 0; i < BLOCK; i++) {
+        uint32_t b;
+        memcpy(&b, depth + t0 + i, 4);
+        other |= b ^ DEPTH_ONE_BITS;
+      }
+    if (t1 - t0 == BLOCK && !other) {
+      for (int i = 0; i < BLOCK; i++) out[t0 + i] = PIXEL_EMPTY;
+      continue;
+    }
+    for (int64_t t = t0; t < t1; t++) {
+      const float z = depth[t] + 0.0f; /* -0 to +0: the key orders by the bits */
+      bad |= (uint32_t)!(z >= 0.0f && z <= 1.0f); /* NaN too */
+      uint32_t zbits, c;
+      memcpy(&zbits, &z, 4);
+      memcpy(&c, rgba + 4 * t, 4);
+      /* all ones (PIXEL_EMPTY) where nothing was drawn, by a mask: a select here becomes a branch
+       * that scattered tiny triangles mispredict */
+      out[t] = (((pixel_t)zbits << 32) | c) | ((pixel_t)(zbits != DEPTH_ONE_BITS) - 1);
+    }
   }
   if (!bad) return -1;
   for (int64_t t = 0; t < pixels; t++)
     if (!(depth[t] >= 0.0f && depth[t] <= 1.0f)) return t;
+  return -1;
+}
+
+/* Pixel t into out and active if drawn, without a branch (drawn and empty pixels mix
+ * unpredictably in a block of tiny triangles): out[t] is rewritten either way, and the index
+ * is stored always and counted only when drawn. 0, or 1 when its depth is bad. */
+static inline int key_listed(const float* depth, const uint8_t* rgba, int64_t t, pixel_t* out, uint32_t* active,
+                             int64_t* n) {
+  const float z = depth[t] + 0.0f; /* -0 to +0: the key orders by the bits */
+  uint32_t zbits, c;
+  memcpy(&zbits, &z, 4);
+  memcpy(&c, rgba + 4 * t, 4);
+  const uint32_t drawn = zbits != DEPTH_ONE_BITS;
+  out[t] = (((pixel_t)zbits << 32) | c) | ((pixel_t)drawn - 1); /* all ones (PIXEL_EMPTY) if not drawn */
+  active[*n] = (uint32_t)t;
+  *n += drawn;
+  return !(z >= 0.0f && z <= 1.0f);
+}
+
+PIXEL_SCREEN_LOOP int64_t compose_keys_listed(const float* depth, const uint8_t* rgba, int64_t pixels, pixel_t* out,
+                                              uint32_t* active, int64_t* count) {
+  enum { BLOCK = 16 };
+  int64_t n = 0, t = 0;
+  for (; t + BLOCK <= pixels; t += BLOCK) {
+    /* a block is skipped when every depth is exactly 1.0: an integer OR over the bits, which
+     * vectorises at -O2 (the float tests, NaN-aware, do not); anything else, bad depths
+     * included, goes pixel by pixel */
+    uint32_t other = 0;
+    for (int i = 0; i < BLOCK; i++) {
+      uint32_t b;
+      memcpy(&b, depth + t + i, 4);
+      other |= b ^ DEPTH_ONE_BITS;
+    }
+    if (!other) continue;
+    for (int i = 0; i < BLOCK; i++)
+      if (key_listed(depth, rgba, t + i, out, active, &n)) {
+        *count = n;
+        return t + i;
+      }
+  }
+  for (; t < pixels; t++)
+    if (key_listed(depth, rgba, t, out, active, &n)) {
+      *count = n;
+      return t;
+    }
+  *count = n;
   return -1;
 }
 

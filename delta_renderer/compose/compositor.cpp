@@ -14,7 +14,20 @@ struct DeltaCompositor {
   ComposeContext ctx;
   GatherContext gather;
   pixel_t* zbuf; /* this rank's image as keys, composed in place */
+  /* a scheme that names what its composition wrote (compose_scheme_clears_written) keeps zbuf
+   * empty between pictures: only the drawn pixels become keys, listed in active for its queues
+   * and boxes (§4.5's way, as the renderer's tracked Z-buffer), and are reset afterwards */
+  int sparse;
+  uint32_t* active;
+  int64_t active_count;
 };
+
+/* Empties zbuf again after a sparse picture: what the composition wrote and this rank's own. */
+static void reset_sparse(DeltaCompositor* c) {
+  compose_clear_written(&c->ctx, c->zbuf);
+  for (int64_t k = 0; k < c->active_count; k++) c->zbuf[c->active[k]] = PIXEL_EMPTY;
+  c->active_count = 0;
+}
 
 DeltaCompositor* delta_compositor_create(int width, int height, const char* scheme, int rows, int cols,
                                          char* err, size_t errlen) {
@@ -49,12 +62,18 @@ DeltaCompositor* delta_compositor_create(int width, int height, const char* sche
     free(c);
     return NULL;
   }
-  c->zbuf = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)width * height);
-  if (!c->zbuf || gather_init(&c->gather, &c->ctx.map, me, err, errlen) != 0) {
-    if (!c->zbuf) snprintf(err, errlen, "compose: out of memory for a %d x %d image", width, height);
+  const int64_t pixels = (int64_t)width * height;
+  c->sparse = compose_scheme_clears_written(opt.scheme);
+  c->zbuf = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)pixels);
+  if (c->sparse) c->active = (uint32_t*)malloc(sizeof(uint32_t) * (size_t)pixels);
+  const int no_memory = !c->zbuf || (c->sparse && !c->active);
+  if (no_memory || gather_init(&c->gather, &c->ctx.map, me, err, errlen) != 0) {
+    if (no_memory) snprintf(err, errlen, "compose: out of memory for a %d x %d image", width, height);
     delta_compositor_destroy(c);
     return NULL;
   }
+  if (c->sparse)
+    for (int64_t t = 0; t < pixels; t++) c->zbuf[t] = PIXEL_EMPTY;
   return c;
 }
 
@@ -69,6 +88,7 @@ void delta_compositor_destroy(DeltaCompositor* c) {
   gather_free(&c->gather);
   compose_free(&c->ctx);
   free(c->zbuf);
+  free(c->active);
   free(c);
 }
 
@@ -78,11 +98,13 @@ int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsig
   const int64_t pixels = c->ctx.screen_pixels;
   const int me = c->ctx.my_node;
   double t0 = dclock();
-  int64_t bad = compose_keys_from_depth_rgba(depth, rgba, pixels, c->zbuf);
+  int64_t bad = c->sparse ? compose_keys_listed(depth, rgba, pixels, c->zbuf, c->active, &c->active_count)
+                          : compose_keys_from_depth_rgba(depth, rgba, pixels, c->zbuf);
   /* a bad image on one rank must stop every rank before any sends: one agreement */
   long failed[1] = {bad >= 0 ? me + 1 : 0}, work[1];
   gihigh(failed, 1, work);
   if (failed[0]) {
+    if (c->sparse) reset_sparse(c); /* nothing composed: clears this rank's keys alone */
     if (bad >= 0)
       snprintf(err, errlen, "compose: rank %d: the depth at row %lld, column %lld is %g; depths must lie in [0, 1]",
                me, (long long)(bad / c->ctx.opt.width), (long long)(bad % c->ctx.opt.width), (double)depth[bad]);
@@ -92,17 +114,19 @@ int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsig
     return -1;
   }
   double t1 = dclock(), prepared;
-  compose_frame_split(&c->ctx, c->zbuf, &prepared);
+  compose_frame_listed(&c->ctx, c->zbuf, c->sparse ? c->active : NULL, c->active_count, &prepared);
   double t2 = dclock();
   const uint8_t* gathered = gather_to_node0(&c->gather, &c->ctx.map, me, c->zbuf, background);
+  if (c->sparse) reset_sparse(c); /* the gathered picture is the gather's own buffer */
   double t3 = dclock();
   if (me == 0 && picture) memcpy(picture, gathered, (size_t)pixels * 3);
   if (times) {
-    double m[3] = {(t1 - t0) + (prepared - t1), t2 - prepared, t3 - t2}, w3[3];
-    gdhigh(m, 3, w3);
+    double m[4] = {(t1 - t0) + (prepared - t1), t2 - prepared, t3 - t2, t3 - t0}, w4[4];
+    gdhigh(m, 4, w4);
     times->prepare_s = m[0];
     times->compose_s = m[1];
     times->collect_s = m[2];
+    times->total_s = m[3];
   }
   return 0;
 }

@@ -28,9 +28,11 @@ typedef struct DeltaCompositor DeltaCompositor;
 
 /* Seconds of one composition, each the maximum over ranks: the images checked and turned into
  * pixel keys plus the scheme's own pre-processing (bounding boxes, active-pixel queues); the
- * composition proper; the collect of the picture to rank 0. */
+ * composition proper; the collect of the picture to rank 0; and the whole call (total_s, what a
+ * compositor such as IceT reports: not the sum of the three, as each part's slowest rank may be
+ * another). */
 typedef struct DeltaComposeTimes {
-  double prepare_s, compose_s, collect_s;
+  double prepare_s, compose_s, collect_s, total_s;
 } DeltaComposeTimes;
 
 /* Local: every rank calls it with the same arguments, and every rank refuses the same ones.

@@ -234,14 +234,14 @@ static int write_report(const char* path, const ComposeRunOptions* o, int ranks,
     fprintf(f, ", \"scheme\": \"%s\", \"ranks\": %d, \"mesh\": [%d, %d], \"width\": %d, \"height\": %d,"
                " \"repeat\": %d,\n",
             o->scheme, ranks, rows, cols, o->width, o->height, o->repeat);
-    fprintf(f, "  \"clock\": \"%s\", \"times_note\": \"seconds, each the maximum over ranks\",\n",
+    fprintf(f, "  \"clock\": \"%s\", \"times_note\": \"seconds, each the maximum over ranks (total_s: the whole call)\",\n",
             nx_is_simulated() ? "simulated" : "host");
     fprintf(f, "  \"median\": {\"prepare_s\": %.9f, \"compose_s\": %.9f, \"collect_s\": %.9f, \"total_s\": %.9f},\n",
             med[0], med[1], med[2], med[3]);
     fprintf(f, "  \"repeats\": [\n");
     for (int k = 0; k < o->repeat; k++)
-      fprintf(f, "    {\"prepare_s\": %.9f, \"compose_s\": %.9f, \"collect_s\": %.9f}%s\n", t[k].prepare_s,
-              t[k].compose_s, t[k].collect_s, k + 1 < o->repeat ? "," : "");
+      fprintf(f, "    {\"prepare_s\": %.9f, \"compose_s\": %.9f, \"collect_s\": %.9f, \"total_s\": %.9f}%s\n",
+              t[k].prepare_s, t[k].compose_s, t[k].collect_s, t[k].total_s, k + 1 < o->repeat ? "," : "");
     fprintf(f, "  ],\n  \"peak_memory_bytes\": [");
     for (int n = 0; n < ranks; n++) fprintf(f, "%s%ld", n ? ", " : "", peaks[n]);
     fprintf(f, "]\n}\n");
@@ -254,13 +254,12 @@ static int write_outputs(const ComposeRunOptions* o, int ranks, int rows, int co
                          const unsigned char* picture, const long* peaks) {
   char err[2048];
   double* v = (double*)malloc(sizeof(double) * 2 * (size_t)o->repeat);
-  double med[4] = {0, 0, 0, 0}; /* prepare, compose, collect, their sum */
+  double med[4] = {0, 0, 0, 0}; /* prepare, compose, collect, the whole call */
   if (v) {
     for (int part = 0; part < 4; part++) {
       for (int k = 0; k < o->repeat; k++) {
         const DeltaComposeTimes* t = &times[k];
-        v[k] = part == 0 ? t->prepare_s : part == 1 ? t->compose_s : part == 2 ? t->collect_s
-                                                                               : t->prepare_s + t->compose_s + t->collect_s;
+        v[k] = part == 0 ? t->prepare_s : part == 1 ? t->compose_s : part == 2 ? t->collect_s : t->total_s;
       }
       med[part] = median(v, o->repeat, v + o->repeat);
     }
@@ -350,14 +349,17 @@ int main(int argc, char** argv) {
   const unsigned char background[3] = {(unsigned char)o.background[0], (unsigned char)o.background[1],
                                        (unsigned char)o.background[2]};
   for (int k = 0; k < o.repeat && status == 0; k++) {
+    /* every picture starts with the ranks in step, untimed: a rank that finished the last one early
+     * must not count its wait for the others as this one's */
+    gsync();
     if (delta_compositor_compose(c, depth, rgba, background, picture, &times[k], err, sizeof err) != 0) {
       fprintf(stderr, "delta_compose: %s\n", err);
       status = 1;
       break;
     }
     if (me == 0 && !o.quiet)
-      printf("repeat %d  prepare %.3f ms  compose %.3f ms  collect %.3f ms\n", k + 1, times[k].prepare_s * 1e3,
-             times[k].compose_s * 1e3, times[k].collect_s * 1e3);
+      printf("repeat %d  prepare %.3f ms  compose %.3f ms  collect %.3f ms  total %.3f ms\n", k + 1,
+             times[k].prepare_s * 1e3, times[k].compose_s * 1e3, times[k].collect_s * 1e3, times[k].total_s * 1e3);
   }
   /* every rank's peak resident memory to rank 0 (a collective: every rank, whatever its status) */
   struct rusage ru;

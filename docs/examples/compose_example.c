@@ -3,7 +3,9 @@
  * Every rank "renders" into buffers it owns: a depth and an RGBA colour per pixel, depth 1.0
  * where it drew nothing. Here rank r draws a disc of its own colour at its own depth, the discs
  * overlapping; delta_compositor_compose merges the ranks' images (the nearer pixel wins) and
- * brings the picture to rank 0, which checks it against the answer it can work out alone.
+ * brings the picture to rank 0, which checks it against the answer it can work out alone. Three
+ * frames, the discs moving and shrinking, through one compositor: nothing of a frame may be left
+ * in the next.
  *
  *   cmake -S docs/examples -B ex -DCMAKE_PREFIX_PATH=<install prefix> && cmake --build ex
  *   mpirun -np 4 ex/compose_example dpfl
@@ -18,19 +20,21 @@
 #define WIDTH 96
 #define HEIGHT 64
 
-/* rank r's disc: centre, radius, depth, colour */
-static int covers(int r, int ranks, int x, int y) {
-  const int cx = WIDTH * (r + 1) / (ranks + 1), cy = HEIGHT / 2, radius = HEIGHT / 3;
+#define FRAMES 3
+
+/* rank r's disc in frame f: centre, radius, depth, colour */
+static int covers(int r, int ranks, int f, int x, int y) {
+  const int cx = WIDTH * (r + 1) / (ranks + 1) + 5 * f, cy = HEIGHT / 2 - 3 * f, radius = HEIGHT / 3 - 4 * f;
   return (x - cx) * (x - cx) + (y - cy) * (y - cy) <= radius * radius;
 }
 /* distinct depths, not in rank order: odd ranks in front of even ones */
 static float depth_of(int r, int ranks) { return 0.2f + 0.6f * (float)(r % 2 ? r : ranks + r) / (float)(2 * ranks); }
 
-static void draw(int r, int ranks, float* depth, unsigned char* rgba) {
+static void draw(int r, int ranks, int f, float* depth, unsigned char* rgba) {
   for (int y = 0; y < HEIGHT; y++)
     for (int x = 0; x < WIDTH; x++) {
       const int t = y * WIDTH + x;
-      const int in = covers(r, ranks, x, y);
+      const int in = covers(r, ranks, f, x, y);
       depth[t] = in ? depth_of(r, ranks) : 1.0f;
       rgba[4 * t + 0] = in ? (unsigned char)(40 + 50 * r) : 0;
       rgba[4 * t + 1] = in ? (unsigned char)(200 - 30 * r) : 0;
@@ -53,32 +57,35 @@ int main(int argc, char** argv) {
   float* depth = (float*)malloc(sizeof(float) * WIDTH * HEIGHT);
   unsigned char* rgba = (unsigned char*)malloc(4 * WIDTH * HEIGHT);
   unsigned char* picture = (unsigned char*)malloc(3 * WIDTH * HEIGHT);
-  draw(me, ranks, depth, rgba);
-  DeltaComposeTimes times;
-  if (delta_compositor_compose(c, depth, rgba, background, picture, &times, err, sizeof err) != 0) {
-    fprintf(stderr, "compose_example: %s\n", err);
-    return 1;
-  }
   int wrong = 0;
-  if (me == 0) {
+  for (int f = 0; f < FRAMES; f++) {
+    draw(me, ranks, f, depth, rgba);
+    DeltaComposeTimes times;
+    if (delta_compositor_compose(c, depth, rgba, background, picture, &times, err, sizeof err) != 0) {
+      fprintf(stderr, "compose_example: %s\n", err);
+      return 1;
+    }
+    if (me != 0) continue;
     /* the answer: per pixel the nearest disc, the background where none */
+    int wrong_here = 0;
     for (int y = 0; y < HEIGHT; y++)
       for (int x = 0; x < WIDTH; x++) {
         const int t = y * WIDTH + x;
         int best = -1;
         for (int r = 0; r < ranks; r++)
-          if (covers(r, ranks, x, y) && (best < 0 || depth_of(r, ranks) < depth_of(best, ranks))) best = r;
+          if (covers(r, ranks, f, x, y) && (best < 0 || depth_of(r, ranks) < depth_of(best, ranks))) best = r;
         unsigned char want[3] = {background[0], background[1], background[2]};
         if (best >= 0) {
           want[0] = (unsigned char)(40 + 50 * best);
           want[1] = (unsigned char)(200 - 30 * best);
           want[2] = 90;
         }
-        wrong += memcmp(picture + 3 * t, want, 3) != 0;
+        wrong_here += memcmp(picture + 3 * t, want, 3) != 0;
       }
-    printf("compose_example: %d ranks, scheme %s, %d x %d: %s (%d pixels wrong); %.3f + %.3f + %.3f ms\n", ranks,
-           scheme, WIDTH, HEIGHT, wrong ? "WRONG" : "the picture is right", wrong, times.prepare_s * 1e3,
-           times.compose_s * 1e3, times.collect_s * 1e3);
+    wrong += wrong_here;
+    printf("compose_example: %d ranks, scheme %s, %d x %d, frame %d: %s (%d pixels wrong); %.3f ms\n", ranks,
+           scheme, WIDTH, HEIGHT, f + 1, wrong_here ? "WRONG" : "the picture is right", wrong_here,
+           times.total_s * 1e3);
   }
   delta_compositor_destroy(c);
   free(depth);

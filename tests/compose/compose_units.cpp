@@ -247,7 +247,66 @@ static void test_schemes(void) {
   CHECK(compose_init(&ctx, &o, 1, 0, err, sizeof err) != 0, "poll-every 0 accepted");
 }
 
+/* Another renderer's image into keys: the listed conversion (only the drawn pixels, into an
+ * empty buffer) gives the full conversion's keys, lists exactly the drawn pixels in order, and
+ * both name the first bad depth. Sizes around the 16-pixel blocks; sparse, dense and mixed images;
+ * -0, 0 and depths next to 1.0. */
+static void test_keys(void) {
+  const int sizes[] = {1, 15, 16, 17, 33, 64 * 64 + 5};
+  for (int si = 0; si < (int)(sizeof sizes / sizeof sizes[0]); si++) {
+    const int64_t n = sizes[si];
+    for (int density = 0; density < 4; density++) {
+      for (int bad_case = 0; bad_case < 3; bad_case++) {
+        float* depth = (float*)malloc(sizeof(float) * n);
+        uint8_t* rgba = (uint8_t*)malloc(4 * n);
+        pixel_t* full = (pixel_t*)malloc(sizeof(pixel_t) * n);
+        pixel_t* listed = (pixel_t*)malloc(sizeof(pixel_t) * n);
+        uint32_t* active = (uint32_t*)malloc(sizeof(uint32_t) * n);
+        for (int64_t t = 0; t < n; t++) {
+          const uint32_t r = rng();
+          const int drawn = density == 3 || (density > 0 && (int)(r % 3) < density);
+          const float special[4] = {0.0f, -0.0f, 0.99999994f, 0.5f};
+          depth[t] = drawn ? (r & 16 ? special[(r >> 5) & 3] : (float)(r % 1000) / 1000.0f) : 1.0f;
+          for (int k = 0; k < 4; k++) rgba[4 * t + k] = (uint8_t)(rng() & 255);
+          listed[t] = PIXEL_EMPTY;
+        }
+        int64_t want_bad = -1;
+        if (bad_case) {
+          want_bad = (int64_t)(rng() % (uint32_t)n);
+          const float nan = __builtin_nanf("");
+          depth[want_bad] = bad_case == 1 ? nan : 1.5f;
+        }
+        int64_t count = -1;
+        const int64_t got_full = compose_keys_from_depth_rgba(depth, rgba, n, full);
+        const int64_t got_listed = compose_keys_listed(depth, rgba, n, listed, active, &count);
+        CHECK(got_full == want_bad && got_listed == want_bad, "keys n %lld density %d: bad %lld, %lld, want %lld",
+              (long long)n, density, (long long)got_full, (long long)got_listed, (long long)want_bad);
+        if (want_bad < 0) {
+          int64_t drawn = 0, mismatched = 0, misordered = 0;
+          for (int64_t t = 0; t < n; t++) {
+            mismatched += full[t] != listed[t];
+            if (full[t] != PIXEL_EMPTY) drawn++;
+          }
+          for (int64_t k = 0; k < count; k++) {
+            misordered += full[active[k]] == PIXEL_EMPTY || (k > 0 && active[k] <= active[k - 1]);
+          }
+          CHECK(!mismatched && count == drawn && !misordered,
+                "keys n %lld density %d: %lld keys differ, %lld listed of %lld drawn, %lld out of order",
+                (long long)n, density, (long long)mismatched, (long long)count, (long long)drawn,
+                (long long)misordered);
+        }
+        free(depth);
+        free(rgba);
+        free(full);
+        free(listed);
+        free(active);
+      }
+    }
+  }
+}
+
 int main() {
+  test_keys();
   test_maps();
   test_bbox();
   test_pixel_queue();
