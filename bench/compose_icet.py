@@ -8,11 +8,12 @@
 For each case (scene, frame) and rank count N: `delta_render --frame F --dump-subimages DIR` on
 N ranks (512 x 512, subpixel triangles kept, as IceT was fed), then ROUNDS interleaved rounds of
 `delta_compose --input DIR --scheme S --repeat REPEAT` for every scheme, on N ranks. A run's
-figure is its median over the repeats of prepare + compose + collect (each the maximum over
-ranks: the same parts IceT's icetCompositeImage time holds, the collect to rank 0 included);
-the table gives the median over the rounds. IceT's figures are those measured on this machine
-on 2026-12-20 with the same images (issue 17); IceT itself is not run here. Prints figures,
-never fails on speed; exits 1 only when a run fails.
+figure is its median over the repeats of delta_compose's total: the whole composition call
+(the images checked and turned into keys, the scheme, the collect to rank 0: the parts IceT's
+icetCompositeImage time holds), the maximum over ranks, every repeat started with the ranks in
+step. The table gives the median over the rounds. IceT's figures are those measured on this
+machine on 2026-12-20 with the same images (issue 17); IceT itself is not run here. Prints
+figures, never fails on speed; exits 1 only when a run fails.
 """
 import argparse
 import os
@@ -98,7 +99,7 @@ def main():
         dpfl = "%.3f" % med["dpfl"] if "dpfl" in med else ""
         print("| %s, frame %d | %d | %s | %.3f (%s) | %s | %s |" % (scene, frame, n, ic, med[best], best, verdict,
                                                               dpfl))
-    print("\n(ms per picture: prepare + compose + collect, each the maximum over ranks; median over %d "
+    print("\n(ms per picture: the whole call, the maximum over ranks; median over %d "
           "interleaved rounds of the median of %d repeats)" % (a.rounds, a.repeat))
 
 

@@ -45,6 +45,8 @@ if(NOT DELTA_SMPI)
   target_link_libraries(render_bench PRIVATE delta_render_core spd)
   add_executable(compose_bench ${PROJECT_SOURCE_DIR}/bench/compose_bench.cpp)
   target_link_libraries(compose_bench PRIVATE compose_synth)
+  add_executable(keys_bench ${PROJECT_SOURCE_DIR}/bench/keys_bench.cpp)
+  target_link_libraries(keys_bench PRIVATE delta_compose)
 endif()
 
 # Synthetic sub-images for the composition tests and the benchmark: the compositor alone.

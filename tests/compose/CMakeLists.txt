@@ -8,6 +8,10 @@ if(DELTA_SMPI)
   return()
 endif()
 
+# the conversion benchmark runs (figures only, never a failure on speed)
+add_test(NAME compose.keys_bench_runs COMMAND keys_bench --repeat 3)
+set_tests_properties(compose.keys_bench_runs PROPERTIES TIMEOUT 60 PASS_REGULAR_EXPRESSION "drawn pixels \\(listed")
+
 add_executable(compose_units compose_units.cpp)
 target_link_libraries(compose_units PRIVATE delta_compose)
 add_test(NAME compose.units COMMAND compose_units)
