@@ -67,7 +67,7 @@ DeltaCompositor* delta_compositor_create(int width, int height, const char* sche
   c->zbuf = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)pixels);
   if (c->sparse) c->active = (uint32_t*)malloc(sizeof(uint32_t) * (size_t)pixels);
   const int no_memory = !c->zbuf || (c->sparse && !c->active);
-  if (no_memory || gather_init(&c->gather, &c->ctx.map, me, err, errlen) != 0) {
+  if (no_memory || gather_init(&c->gather, &c->ctx.map, me, GATHER_FULL, err, errlen) != 0) {
     if (no_memory) snprintf(err, errlen, "compose: out of memory for a %d x %d image", width, height);
     delta_compositor_destroy(c);
     return NULL;
@@ -75,6 +75,17 @@ DeltaCompositor* delta_compositor_create(int width, int height, const char* sche
   if (c->sparse)
     for (int64_t t = 0; t < pixels; t++) c->zbuf[t] = PIXEL_EMPTY;
   return c;
+}
+
+int delta_compositor_set_collect(DeltaCompositor* c, const char* collect, char* err, size_t errlen) {
+  const int how = !collect ? -1 : !strcmp(collect, "runs") ? GATHER_RUNS : !strcmp(collect, "full") ? GATHER_FULL : -1;
+  if (how < 0) {
+    snprintf(err, errlen, "compose: collect '%s' is not runs or full", collect ? collect : "(null)");
+    return -1;
+  }
+  if (how == c->gather.collect) return 0;
+  gather_free(&c->gather);
+  return gather_init(&c->gather, &c->ctx.map, c->ctx.my_node, how, err, errlen);
 }
 
 int delta_compositor_ranks(const DeltaCompositor* c, int* rows, int* cols) {

@@ -52,6 +52,13 @@ int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsig
                              const unsigned char background[3], unsigned char* picture,
                              DeltaComposeTimes* times, char* err, size_t errlen);
 
+/* Local, every rank alike: how the picture travels to rank 0. "full" (the default): every
+ * pixel's colour, the gather of the paper's §5; "runs": the runs of the drawn pixels and their
+ * colours, rank 0 starting from the background, which pays where bytes are dear (a network)
+ * and not over shared memory (docs/COMPOSITION.md). The same picture either way. 0, or -1 with
+ * a message. */
+int delta_compositor_set_collect(DeltaCompositor* c, const char* collect, char* err, size_t errlen);
+
 /* The ranks and the mesh the compositor composes on. */
 int delta_compositor_ranks(const DeltaCompositor* c, int* rows, int* cols);
 

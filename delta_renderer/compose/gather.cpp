@@ -1,5 +1,6 @@
 /* gather.cpp: §5 (end), the composed parts to node 0 along x then y, as 24-bit colour. */
 #include "gather.h"
+#include "compose_fatal.h"
 #include "compose_msg_types.h"
 #include "pixel_queue.h"
 #include "nx.h"
@@ -10,14 +11,27 @@
 
 #define RGB_BYTES 3
 
-int gather_init(GatherContext* g, const RegionMap* map, int my_node, char* err, size_t errlen) {
+/* GATHER_RUNS: a run goes on over fewer empty pixels than this (their colours are the
+ * background's), so that tiny scattered triangles do not cost a run each: 8 bytes of run and
+ * a copy against at most 3 * (GATHER_GAP - 1) bytes of colour. */
+#define GATHER_GAP 16
+
+/* The largest GATHER_RUNS message of a part of n pixels: every other pixel drawn. */
+static int64_t runs_message_capacity(int64_t n) {
+  return (int64_t)sizeof(SpanHeader) + RGB_BYTES * n + (int64_t)sizeof(SpanRun) * (n / 2 + 1);
+}
+
+int gather_init(GatherContext* g, const RegionMap* map, int my_node, int collect, char* err, size_t errlen) {
   memset(g, 0, sizeof *g);
+  g->collect = collect;
   for (int i = 0; i < map->rows; i++)
     if (map->row_sets[i].pixels > g->capacity) g->capacity = map->row_sets[i].pixels;
-  g->scratch = (uint8_t*)malloc((size_t)(g->capacity + 1) * RGB_BYTES);
+  g->scratch_bytes = collect == GATHER_RUNS ? runs_message_capacity(g->capacity) : (g->capacity + 1) * RGB_BYTES;
+  g->scratch = (uint8_t*)malloc((size_t)g->scratch_bytes);
+  if (collect == GATHER_RUNS) g->spans = (SpanRun*)malloc(sizeof(SpanRun) * (size_t)(g->capacity / 2 + 1));
   if (my_node % map->cols == 0)
     g->image = (uint8_t*)malloc((size_t)map->width * map->height * RGB_BYTES);
-  if (!g->scratch || (my_node % map->cols == 0 && !g->image)) {
+  if (!g->scratch || (collect == GATHER_RUNS && !g->spans) || (my_node % map->cols == 0 && !g->image)) {
     snprintf(err, errlen, "gather: out of memory for %lld pixels", (long long)g->capacity);
     gather_free(g);
     return -1;
@@ -27,6 +41,7 @@ int gather_init(GatherContext* g, const RegionMap* map, int my_node, char* err, 
 
 void gather_free(GatherContext* g) {
   free(g->scratch);
+  free(g->spans);
   free(g->image);
   memset(g, 0, sizeof *g);
 }
@@ -74,9 +89,9 @@ static int64_t copy_runs(uint8_t* image, const PixelRun* runs, int32_t count, ui
   return n;
 }
 
-static void send_packed(GatherContext* g, long type, int64_t pixels, long to) {
-  csend(type, g->scratch, (long)(pixels * RGB_BYTES), to, 0);
-  g->bytes_sent += pixels * RGB_BYTES;
+static void send_message(GatherContext* g, long type, int64_t bytes, long to) {
+  csend(type, g->scratch, (long)bytes, to, 0);
+  g->bytes_sent += bytes;
   g->messages_sent++;
 }
 
@@ -86,6 +101,140 @@ static void receive_part(GatherContext* g, long type, const RunSet* s, const Pix
   crecv(type, g->scratch, bytes);
   portion_msg_check(type, infocount(), infonode(), bytes, from);
   copy_runs(g->image, runs, s->count, g->scratch, 1);
+}
+
+/* GATHER_RUNS: the drawn pixels of a part into g->scratch as a message; returns its bytes. The
+ * part is the runs' pixels in order; drawn means not PIXEL_EMPTY in zbuf, or, from a picture
+ * (zbuf NULL), a colour other than the background (the same picture either way). */
+static int64_t pack_drawn_runs(GatherContext* g, const pixel_t* zbuf, const uint8_t* image, const PixelRun* runs,
+                               int32_t count, const uint8_t bg[3]) {
+  uint8_t* colours = g->scratch + sizeof(SpanHeader);
+  uint32_t spans = 0, pixels = 0, base = 0;
+  for (int32_t k = 0; k < count; k++) {
+    const int32_t b = runs[k].begin, e = runs[k].end;
+    int32_t t = b;
+    while (t < e) {
+      if (zbuf) {
+        while (t < e && zbuf[t] == PIXEL_EMPTY) t++;
+      } else {
+        while (t < e && !memcmp(image + RGB_BYTES * (size_t)t, bg, RGB_BYTES)) t++;
+      }
+      if (t == e) break;
+      const int32_t start = t;
+      for (;;) { /* a gap shorter than GATHER_GAP goes along, as background colours */
+        if (zbuf) {
+          while (t < e && zbuf[t] != PIXEL_EMPTY) t++;
+        } else {
+          while (t < e && memcmp(image + RGB_BYTES * (size_t)t, bg, RGB_BYTES)) t++;
+        }
+        int32_t g = t;
+        if (zbuf) {
+          while (g < e && g - t < GATHER_GAP && zbuf[g] == PIXEL_EMPTY) g++;
+        } else {
+          while (g < e && g - t < GATHER_GAP && !memcmp(image + RGB_BYTES * (size_t)g, bg, RGB_BYTES)) g++;
+        }
+        if (g == t || g == e || g - t == GATHER_GAP) break;
+        t = g;
+      }
+      if (zbuf)
+        resolve_rgb8(zbuf + start, t - start, bg, colours + RGB_BYTES * (size_t)pixels);
+      else
+        memcpy(colours + RGB_BYTES * (size_t)pixels, image + RGB_BYTES * (size_t)start, RGB_BYTES * (size_t)(t - start));
+      const uint32_t at = base + (uint32_t)(start - b), len = (uint32_t)(t - start);
+      if (spans && g->spans[spans - 1].start + g->spans[spans - 1].length == at) {
+        g->spans[spans - 1].length += len; /* a run continuing onto the next of the part's runs */
+      } else {
+        g->spans[spans].start = at;
+        g->spans[spans].length = len;
+        spans++;
+      }
+      pixels += len;
+    }
+    base += (uint32_t)(e - b);
+  }
+  const SpanHeader h = {spans, pixels};
+  memcpy(g->scratch, &h, sizeof h);
+  memcpy(colours + RGB_BYTES * (size_t)pixels, g->spans, sizeof(SpanRun) * spans);
+  return (int64_t)sizeof h + RGB_BYTES * (int64_t)pixels + (int64_t)sizeof(SpanRun) * spans;
+}
+
+/* GATHER_RUNS: one part's message, checked, into the picture (whose part is the background). */
+static void receive_runs(GatherContext* g, long type, const RunSet* s, const PixelRun* runs, long from) {
+  crecv(type, g->scratch, (long)g->scratch_bytes);
+  const long bytes = infocount(), node = infonode();
+  pixel_msg_check_sender(type, node, from);
+  SpanHeader h;
+  if (bytes < (long)sizeof h) compose_fatal(type, node, "%ld bytes, shorter than a header of runs", bytes);
+  memcpy(&h, g->scratch, sizeof h);
+  if (h.pixels > (uint64_t)s->pixels ||
+      (int64_t)bytes != (int64_t)sizeof h + RGB_BYTES * (int64_t)h.pixels + (int64_t)sizeof(SpanRun) * h.spans)
+    compose_fatal(type, node, "%u runs of %u pixels do not fill its %ld bytes (a part of %lld pixels)", h.spans,
+                  h.pixels, bytes, (long long)s->pixels);
+  const uint8_t* colours = g->scratch + sizeof h;
+  const uint8_t* span_bytes = colours + RGB_BYTES * (size_t)h.pixels;
+  int32_t k = 0;
+  int64_t base = 0, at_least = 0, placed = 0;
+  for (uint32_t q = 0; q < h.spans; q++) {
+    SpanRun sr;
+    memcpy(&sr, span_bytes + sizeof sr * q, sizeof sr);
+    if ((int64_t)sr.start < at_least || sr.length == 0 || (int64_t)sr.start + sr.length > s->pixels ||
+        placed + sr.length > (int64_t)h.pixels)
+      compose_fatal(type, node, "run %u (%u pixels at %u) lies outside the part's %lld pixels or before the run before it",
+                    q, sr.length, sr.start, (long long)s->pixels);
+    at_least = (int64_t)sr.start + sr.length;
+    int64_t at = sr.start, left = sr.length;
+    while (left > 0) { /* the run may cross the part's runs */
+      while (at >= base + (runs[k].end - runs[k].begin)) base += runs[k].end - runs[k].begin, k++;
+      const int64_t n = left < base + (runs[k].end - runs[k].begin) - at ? left : base + (runs[k].end - runs[k].begin) - at;
+      memcpy(g->image + RGB_BYTES * (size_t)(runs[k].begin + (at - base)), colours + RGB_BYTES * (size_t)placed,
+             RGB_BYTES * (size_t)n);
+      at += n;
+      left -= n;
+      placed += n;
+    }
+  }
+  if (placed != (int64_t)h.pixels)
+    compose_fatal(type, node, "its runs hold %lld pixels; its header says %u", (long long)placed, h.pixels);
+}
+
+/* The background over the pixels of runs in the picture. */
+static void fill_background(uint8_t* image, const PixelRun* runs, int32_t count, const uint8_t bg[3]) {
+  for (int32_t k = 0; k < count; k++)
+    for (int32_t t = runs[k].begin; t < runs[k].end; t++) memcpy(image + RGB_BYTES * (size_t)t, bg, RGB_BYTES);
+}
+
+/* GATHER_RUNS (gather_to_node0's second half): the same two steps, with runs. */
+static const uint8_t* gather_runs(GatherContext* g, const RegionMap* map, int my_node, const pixel_t* zbuf,
+                                  const uint8_t background[3]) {
+  const int c = map->cols, r = map->rows;
+  const int i = my_node / c, j = my_node % c;
+  const RunSet* own = &map->node_sets[my_node];
+  const PixelRun* runs = region_node_runs(map, my_node);
+  if (j != 0) {
+    send_message(g, MSG_GATHER_X + j, pack_drawn_runs(g, zbuf, NULL, runs, own->count, background), (long)i * c);
+    return NULL;
+  }
+  /* column 0: the row's other parts start as the background, its own part is resolved whole */
+  for (int jj = 1; jj < c; jj++) {
+    const int node = i * c + jj;
+    fill_background(g->image, region_node_runs(map, node), map->node_sets[node].count, background);
+  }
+  for (int32_t k = 0; k < own->count; k++)
+    resolve_rgb8(zbuf + runs[k].begin, runs[k].end - runs[k].begin, background, g->image + RGB_BYTES * runs[k].begin);
+  for (int jj = 1; jj < c; jj++) {
+    const int node = i * c + jj;
+    receive_runs(g, MSG_GATHER_X + jj, &map->node_sets[node], region_node_runs(map, node), node);
+  }
+  if (i != 0) {
+    const int64_t bytes = pack_drawn_runs(g, NULL, g->image, region_row_runs(map, i), map->row_sets[i].count, background);
+    send_message(g, MSG_GATHER_Y + i, bytes, 0);
+    return NULL;
+  }
+  for (int ii = 1; ii < r; ii++) {
+    fill_background(g->image, region_row_runs(map, ii), map->row_sets[ii].count, background);
+    receive_runs(g, MSG_GATHER_Y + ii, &map->row_sets[ii], region_row_runs(map, ii), (long)ii * c);
+  }
+  return g->image;
 }
 
 const uint8_t* gather_to_node0(GatherContext* g, const RegionMap* map, int my_node, const pixel_t* zbuf,
@@ -100,9 +249,10 @@ const uint8_t* gather_to_node0(GatherContext* g, const RegionMap* map, int my_no
     resolve_rgb8(zbuf, (int64_t)map->width * map->height, background, g->image);
     return g->image;
   }
+  if (g->collect == GATHER_RUNS) return gather_runs(g, map, my_node, zbuf, background);
   if (j != 0) {
     int64_t n = pack_colours(zbuf, region_node_runs(map, my_node), own->count, background, g->scratch);
-    send_packed(g, MSG_GATHER_X + j, n, (long)i * c);
+    send_message(g, MSG_GATHER_X + j, n * RGB_BYTES, (long)i * c);
     return NULL;
   }
   /* column 0: its own part, then its row's, into the picture */
@@ -116,7 +266,7 @@ const uint8_t* gather_to_node0(GatherContext* g, const RegionMap* map, int my_no
   if (i != 0) {
     const RunSet* s = &map->row_sets[i];
     int64_t n = copy_runs(g->image, region_row_runs(map, i), s->count, g->scratch, 0);
-    send_packed(g, MSG_GATHER_Y + i, n, 0);
+    send_message(g, MSG_GATHER_Y + i, n * RGB_BYTES, 0);
     return NULL;
   }
   for (int ii = 1; ii < r; ii++)

@@ -4,7 +4,9 @@
  *
  * What travels is the finished picture, 3 bytes of colour per pixel (the background where
  * empty): after composition no depth is needed, and the paper's gather times (Table 10, 0.051
- * to 0.082 s for 512 x 512) are those of about 3 bytes per pixel into node 0. */
+ * to 0.082 s for 512 x 512) are those of about 3 bytes per pixel into node 0. GATHER_RUNS sends
+ * only the drawn pixels' colours, as runs (the message: SpanHeader, the colours, then the runs
+ * as SpanRun in the part's packed order). */
 #ifndef DELTA_GATHER_H
 #define DELTA_GATHER_H
 
@@ -13,16 +15,28 @@
 
 #include "pixel.h"
 #include "region_map.h"
+#include "span_image.h"
+
+/* What travels: */
+enum {
+  GATHER_FULL = 0, /* §5's: every pixel of a part, 3 bytes of colour (the paper's tables) */
+  GATHER_RUNS = 1  /* what the picture holds: the runs of the part's drawn pixels and their colours;
+                    * the receiver starts from the background (issue 17: a collect that costs what
+                    * the picture holds). Same picture, bit for bit. */
+};
 
 struct GatherContext {
-  uint8_t* scratch;  /* one packed row region, 3 bytes a pixel */
+  int collect;       /* GATHER_* */
+  uint8_t* scratch;  /* one packed row region, 3 bytes a pixel (GATHER_RUNS: its message, at most) */
+  int64_t scratch_bytes;
+  SpanRun* spans;    /* GATHER_RUNS: the runs of the message being packed */
   uint8_t* image;    /* column-0 nodes: the picture their row's parts pass through */
   int64_t capacity;  /* pixels */
   int64_t bytes_sent;
   int64_t messages_sent;
 };
 
-int gather_init(GatherContext* g, const RegionMap* map, int my_node, char* err, size_t errlen);
+int gather_init(GatherContext* g, const RegionMap* map, int my_node, int collect, char* err, size_t errlen);
 void gather_free(GatherContext* g);
 
 /* Collective. Returns, on node 0, the whole picture (width * height * 3 bytes, top row first,

@@ -28,6 +28,7 @@
 struct ComposeRunOptions {
   char input[PATH_LEN];
   char scheme[16];
+  char collect[16];
   char mesh[64];
   char png[PATH_LEN];
   char report[PATH_LEN];
@@ -46,6 +47,8 @@ static void usage(FILE* f) {
           "  --scheme S           bs, pp, ppb, dpf, dpfl, dpfs, dpfsl, direct, radixk, swap23\n"
           "                       (default dpfl)\n"
           "  --mesh RxC           logical mesh, R * C = N (default: the most square)\n"
+          "  --collect full|runs  the picture to rank 0 as every pixel's colour (the paper's gather,\n"
+          "                       section 5; default) or as runs of drawn pixels\n"
           "  --png FILE           rank 0 writes the composed picture\n"
           "  --repeat K           compose K times, report the median (default 1)\n"
           "  --report FILE.json   the times of every repeat, maximum over ranks\n"
@@ -81,6 +84,7 @@ static int copy_text(const char* option, const char* v, char* out, size_t outlen
 static int parse_options(int argc, char** argv, ComposeRunOptions* o, char* err, size_t errlen) {
   memset(o, 0, sizeof *o);
   strcpy(o->scheme, "dpfl");
+  strcpy(o->collect, "full");
   o->repeat = 1;
   o->background[0] = o->background[1] = o->background[2] = -1;
   for (int i = 1; i < argc; i++) {
@@ -96,6 +100,12 @@ static int parse_options(int argc, char** argv, ComposeRunOptions* o, char* err,
       if (copy_text(a, v, o->input, sizeof o->input, err, errlen)) return -1;
     } else if (!strcmp(a, "--scheme")) {
       if (copy_text(a, v, o->scheme, sizeof o->scheme, err, errlen)) return -1;
+    } else if (!strcmp(a, "--collect")) {
+      if (copy_text(a, v, o->collect, sizeof o->collect, err, errlen)) return -1;
+      if (strcmp(o->collect, "runs") && strcmp(o->collect, "full")) {
+        snprintf(err, errlen, "--collect: '%s' is not runs or full", o->collect);
+        return -1;
+      }
     } else if (!strcmp(a, "--mesh")) {
       if (copy_text(a, v, o->mesh, sizeof o->mesh, err, errlen)) return -1;
     } else if (!strcmp(a, "--png")) {
@@ -231,9 +241,9 @@ static int write_report(const char* path, const ComposeRunOptions* o, int ranks,
   {
     fprintf(f, "{\n  \"program\": \"delta_compose\", \"input\": ");
     json_put_string(f, o->input);
-    fprintf(f, ", \"scheme\": \"%s\", \"ranks\": %d, \"mesh\": [%d, %d], \"width\": %d, \"height\": %d,"
+    fprintf(f, ", \"scheme\": \"%s\", \"collect\": \"%s\", \"ranks\": %d, \"mesh\": [%d, %d], \"width\": %d, \"height\": %d,"
                " \"repeat\": %d,\n",
-            o->scheme, ranks, rows, cols, o->width, o->height, o->repeat);
+            o->scheme, o->collect, ranks, rows, cols, o->width, o->height, o->repeat);
     fprintf(f, "  \"clock\": \"%s\", \"times_note\": \"seconds, each the maximum over ranks (total_s: the whole call)\",\n",
             nx_is_simulated() ? "simulated" : "host");
     fprintf(f, "  \"median\": {\"prepare_s\": %.9f, \"compose_s\": %.9f, \"collect_s\": %.9f, \"total_s\": %.9f},\n",
@@ -268,10 +278,10 @@ static int write_outputs(const ComposeRunOptions* o, int ranks, int rows, int co
   long peak_max = 0;
   for (int n = 0; n < ranks; n++) peak_max = peaks[n] > peak_max ? peaks[n] : peak_max;
   /* simulated, every rank is a thread of one host process: its peak is all ranks' together */
-  printf("delta_compose: %s, %d ranks (mesh %d x %d), scheme %s, %d x %d, %d repeats: prepare %.3f ms,"
+  printf("delta_compose: %s, %d ranks (mesh %d x %d), scheme %s, collect %s, %d x %d, %d repeats: prepare %.3f ms,"
          " compose %.3f ms, collect %.3f ms, total %.3f ms per picture (medians of the maximum over ranks%s);"
          " %s %.1f MiB\n",
-         o->input, ranks, rows, cols, o->scheme, o->width, o->height, o->repeat, med[0] * 1e3, med[1] * 1e3,
+         o->input, ranks, rows, cols, o->scheme, o->collect, o->width, o->height, o->repeat, med[0] * 1e3, med[1] * 1e3,
          med[2] * 1e3, med[3] * 1e3, nx_is_simulated() ? ", simulated" : "",
          nx_is_simulated() ? "peak memory of the simulating process (all ranks)" : "peak memory per rank up to",
          peak_max / 1048576.0);
@@ -326,6 +336,10 @@ int main(int argc, char** argv) {
   }
 
   DeltaCompositor* c = delta_compositor_create(o.width, o.height, o.scheme, rows, cols, err, sizeof err);
+  if (c && delta_compositor_set_collect(c, o.collect, err, sizeof err) != 0) {
+    delta_compositor_destroy(c);
+    c = NULL;
+  }
   if (!c) { /* the same options on every rank: all refuse alike */
     if (me == 0) fprintf(stderr, "delta_compose: %s\n", err);
     free(depth);

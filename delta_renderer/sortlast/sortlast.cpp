@@ -214,7 +214,7 @@ static int run_allocate(SortlastRun* r) {
   if (!failed && (so->dump_dir[0] || (so->check && me == 0)) &&
       zbuf_alloc(&r->aux, settings->width, settings->height, err, errlen) != 0)
     failed = 1;
-  if (!failed && gather_init(&r->gather, &r->ctx.map, me, err, errlen) != 0) failed = 1;
+  if (!failed && gather_init(&r->gather, &r->ctx.map, me, GATHER_FULL, err, errlen) != 0) failed = 1;
   if (!failed && so->dump_dir[0] && mkdir(so->dump_dir, 0777) != 0 && errno != EEXIST) {
     snprintf(err, errlen, "--dump-subimages: cannot create %s: %s", so->dump_dir, strerror(errno));
     failed = 1;

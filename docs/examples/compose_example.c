@@ -8,7 +8,7 @@
  * in the next.
  *
  *   cmake -S docs/examples -B ex -DCMAKE_PREFIX_PATH=<install prefix> && cmake --build ex
- *   mpirun -np 4 ex/compose_example dpfl
+ *   mpirun -np 4 ex/compose_example dpfl [full|runs]
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -53,6 +53,11 @@ int main(int argc, char** argv) {
   if (!c) {
     if (me == 0) fprintf(stderr, "compose_example: %s\n", err);
     return 2; /* every rank refuses alike */
+  }
+  if (argc > 2 && delta_compositor_set_collect(c, argv[2], err, sizeof err) != 0) { /* "runs" or "full" */
+    if (me == 0) fprintf(stderr, "compose_example: %s\n", err);
+    delta_compositor_destroy(c);
+    return 2;
   }
   float* depth = (float*)malloc(sizeof(float) * WIDTH * HEIGHT);
   unsigned char* rgba = (unsigned char*)malloc(4 * WIDTH * HEIGHT);

@@ -39,7 +39,8 @@ add_test(NAME compose.bad_input COMMAND ${CMAKE_COMMAND} ${DC_ARGS} -DOUT=${CMAK
 set_tests_properties(compose.bad_input PROPERTIES TIMEOUT 300 LABELS "mpi;hardening")
 
 # The compositor's C example (docs/examples) built in the tree: every scheme on 2, 3 and 4 ranks
-# (BS not on 3), three moving frames through one compositor, each picture checked at rank 0.
+# (BS not on 3), three moving frames through one compositor, each picture checked at rank 0;
+# the picture collected as runs, and (below) as every pixel's colour, the default.
 add_executable(compose_example_intree ${PROJECT_SOURCE_DIR}/docs/examples/compose_example.c)
 target_link_libraries(compose_example_intree PRIVATE delta_compose)
 set_target_properties(compose_example_intree PROPERTIES LINKER_LANGUAGE CXX)
@@ -49,11 +50,17 @@ foreach(scheme bs pp ppb dpf dpfl dpfs dpfsl direct radixk swap23)
       continue()
     endif()
     delta_add_mpi_test(NAME compose.library.${scheme}.np${np} NP ${np} TIMEOUT 60
-                       COMMAND $<TARGET_FILE:compose_example_intree> ${scheme})
+                       COMMAND $<TARGET_FILE:compose_example_intree> ${scheme} runs)
     set_tests_properties(compose.library.${scheme}.np${np} PROPERTIES
                          PASS_REGULAR_EXPRESSION "frame 3: the picture is right"
                          FAIL_REGULAR_EXPRESSION "WRONG")
   endforeach()
+endforeach()
+foreach(scheme pp dpfl swap23) # the default collect, the paper's gather
+  delta_add_mpi_test(NAME compose.library.${scheme}.full.np4 NP 4 TIMEOUT 60
+                     COMMAND $<TARGET_FILE:compose_example_intree> ${scheme} full)
+  set_tests_properties(compose.library.${scheme}.full.np4 PROPERTIES
+                       PASS_REGULAR_EXPRESSION "frame 3: the picture is right" FAIL_REGULAR_EXPRESSION "WRONG")
 endforeach()
 
 # The compositor installed and used by another project (docs/examples), not under the sanitizers

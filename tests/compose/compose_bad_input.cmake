@@ -62,3 +62,4 @@ case(bad_meta 3 ${OUT}/meta "subimages.txt: not a delta-subimages 1 description"
 case(bs_on_3 3 ${OUT}/good "binary swap \\(bs\\) needs a power-of-two node count" 2 --scheme bs)
 case(bad_scheme 3 ${OUT}/good "scheme 'xyz' is not one of" 2 --scheme xyz)
 case(bad_repeat 2 ${OUT}/good "--repeat: '0' is not a whole number" 2 --repeat 0)
+case(bad_collect 2 ${OUT}/good "--collect: 'sideways' is not runs or full" 2 --collect sideways)

@@ -93,9 +93,11 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
   }
   CHECK(rc == 0, "compose_init: %s", err);
   if (rc != 0) return;
-  GatherContext gather;
-  rc = gather_init(&gather, &ctx.map, me, err, sizeof err);
+  GatherContext gather, gather_runs; /* §5's gather, and the one of runs: the same picture */
+  rc = gather_init(&gather, &ctx.map, me, GATHER_FULL, err, sizeof err);
   CHECK(rc == 0, "gather_init: %s", err);
+  const int rc_runs = gather_init(&gather_runs, &ctx.map, me, GATHER_RUNS, err, sizeof err);
+  CHECK(rc_runs == 0, "gather_init (runs): %s", err);
   const int64_t z = (int64_t)width * height;
   pixel_t* zbuf = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
   pixel_t* ref = (pixel_t*)malloc((size_t)z * sizeof(pixel_t));
@@ -178,16 +180,19 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
       CHECK(cn->pixels_sent[0] + cn->pixels_sent[1] == 0, "a sparse scheme sent pixels of an empty frame");
     /* the gather */
     const uint8_t background[3] = {12, 34, 56};
-    const uint8_t* picture = gather_to_node0(&gather, &ctx.map, me, zbuf, background);
-    CHECK((me == 0) == (picture != NULL), "the gather returned %s picture on node %d", picture ? "a" : "no", me);
-    if (me == 0 && picture) {
-      int64_t bad = 0;
-      for (int64_t t = 0; t < z; t++) {
-        uint8_t want[3];
-        pixel_to_rgb8(ref[t], background, want);
-        bad += memcmp(want, picture + 3 * t, 3) != 0;
+    for (int how = 0; how < 2; how++) {
+      const uint8_t* picture = gather_to_node0(how ? &gather_runs : &gather, &ctx.map, me, zbuf, background);
+      CHECK((me == 0) == (picture != NULL), "the gather returned %s picture on node %d", picture ? "a" : "no", me);
+      if (me == 0 && picture) {
+        int64_t bad = 0;
+        for (int64_t t = 0; t < z; t++) {
+          uint8_t want[3];
+          pixel_to_rgb8(ref[t], background, want);
+          bad += memcmp(want, picture + 3 * t, 3) != 0;
+        }
+        CHECK(bad == 0, "frame %d: gathered image (%s) differs in %lld pixels", frame, how ? "runs" : "full",
+              (long long)bad);
       }
-      CHECK(bad == 0, "frame %d: gathered image differs in %lld pixels", frame, (long long)bad);
     }
     /* the clear: this node's own pixels and what the composition says it wrote */
     for (int64_t k = 0; k < active; k++) zbuf[list[k]] = PIXEL_EMPTY;
@@ -206,6 +211,7 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
   free(mine);
   free(list);
   gather_free(&gather);
+  gather_free(&gather_runs);
   compose_free(&ctx);
 }
 
