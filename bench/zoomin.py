@@ -35,7 +35,9 @@ import subprocess
 import sys
 import time
 
-SCHEMES = ["bs", "pp", "ppb", "dpf", "dpfl", "dpfs", "dpfsl"]
+SCHEMES = ["bs", "pp", "ppb", "dpf", "dpfl", "dpfs", "dpfsl"]  # the paper's: "all", the paper preset
+MODERN_SCHEMES = ["direct", "radixk", "swap23"]  # beside them, only when named (--schemes)
+ALL_SCHEMES = SCHEMES + MODERN_SCHEMES
 SCENES = ["teapot", "lattice", "tetra", "tree", "mountain"]
 DISTRIBUTIONS = ["group-interleave", "interleave", "group"]
 PAPER_NODES = [8, 16, 32, 64, 128, 256, 512]
@@ -78,7 +80,8 @@ def parse_args(argv=None):
     ap.add_argument("--stats-renderer", default="build/delta_renderer/delta_render",
                     help="one-node delta_render for Table 3's statistics (default %(default)s)")
     ap.add_argument("--scenes", help="comma-separated, or all (default tetra; all with --preset)")
-    ap.add_argument("--schemes", help="comma-separated, or all (default pp,dpfsl; all with --preset)")
+    ap.add_argument("--schemes", help="comma-separated, or all: the paper's seven (default pp,dpfsl; all with "
+                    "--preset); direct, radixk and swap23 only when named")
     ap.add_argument("--nodes", help="comma-separated node counts, or paper: 8,16,...,512 (default "
                     "1,2,4; paper with --preset)")
     ap.add_argument("--distribute", default="group-interleave",
@@ -111,7 +114,7 @@ def parse_args(argv=None):
         if getattr(a, k) is None:
             setattr(a, k, v)
     a.scenes = comma_list(a.scenes, None, "scene", SCENES)
-    a.schemes = comma_list(a.schemes, SCHEMES, "scheme", SCHEMES)
+    a.schemes = comma_list(a.schemes, ALL_SCHEMES, "scheme", SCHEMES)
     a.distribute = comma_list(a.distribute, DISTRIBUTIONS, "distribution", DISTRIBUTIONS)
     if a.nodes == "paper":
         a.nodes = list(PAPER_NODES)
@@ -403,7 +406,7 @@ def tables67(rows, out):
     for scene in ordered(set(r["scene"] for r in rows), SCENES):
         sub = [r for r in rows if r["scene"] == scene]
         nodes = sorted(set(r["nodes"] for r in sub))
-        schemes = [s for s in SCHEMES if any(r["scheme"] == s for r in sub)]
+        schemes = [s for s in ALL_SCHEMES if any(r["scheme"] == s for r in sub)]
         number = {"teapot": "Table 6. ", "tree": "Table 7. "}.get(scene, "As Tables 6, 7: ")
         out.append("\n%sThe time (in seconds per frame) for the \"%s\" scene, %d triangles, %d frames"
                    % (number, scene, sub[0]["triangles"], sub[0]["frames"]))
@@ -546,7 +549,7 @@ def plot(rows, out_dir, machine_label):
     rows = main_rows(rows)
     made = []
     scenes = ordered(set(r["scene"] for r in rows), SCENES)
-    schemes = [s for s in SCHEMES if any(r["scheme"] == s for r in rows)]
+    schemes = [s for s in ALL_SCHEMES if any(r["scheme"] == s for r in rows)]
     for scene in scenes:
         series = []
         for s in schemes:
@@ -607,7 +610,7 @@ def run_all(a, runs):
         sys.stderr.write("zoomin: %d run%s failed:\n%s\n" % (len(failures), "" if len(failures) == 1 else "s",
                                                            "\n".join(failures)))
     rows.sort(key=lambda r: (SCENES.index(r["scene"]) if r["scene"] in SCENES else 99, r["scene"],
-                             SCHEMES.index(r["scheme"]) if r["scheme"] in SCHEMES else 99, r["nodes"], r["distribute"]))
+                             ALL_SCHEMES.index(r["scheme"]) if r["scheme"] in ALL_SCHEMES else 99, r["nodes"], r["distribute"]))
     return rows, failures
 
 
