@@ -329,36 +329,48 @@ void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels
 }
 
 #define DEPTH_ONE_BITS 0x3f800000u /* 1.0f */
+enum { KEY_BLOCK = 16 };
+
+/* 1 unless every depth of depth[0, KEY_BLOCK) is exactly 1.0 (nothing drawn): an integer OR over
+ * the bits, which vectorises at -O2 (the float tests, NaN-aware, do not). */
+static inline uint32_t block_drawn(const float* depth) {
+  uint32_t other = 0;
+  for (int i = 0; i < KEY_BLOCK; i++) {
+    uint32_t b;
+    memcpy(&b, depth + i, 4);
+    other |= b ^ DEPTH_ONE_BITS;
+  }
+  return other != 0;
+}
+
+/* Pixel t's key, or PIXEL_EMPTY where nothing was drawn, by a mask (a select here becomes a
+ * branch that scattered tiny triangles mispredict); *z gets its depth, -0 made +0 (the key
+ * orders by the bits), *drawn 1 where its depth is not 1.0. */
+static inline pixel_t key_at(const float* depth, const uint8_t* rgba, int64_t t, float* z, uint32_t* drawn) {
+  *z = depth[t] + 0.0f;
+  uint32_t zbits, c;
+  memcpy(&zbits, z, 4);
+  memcpy(&c, rgba + 4 * t, 4);
+  *drawn = zbits != DEPTH_ONE_BITS;
+  return (((pixel_t)zbits << 32) | c) | ((pixel_t)*drawn - 1); /* all ones (PIXEL_EMPTY) if not drawn */
+}
 
 PIXEL_SCREEN_LOOP int64_t compose_keys_from_depth_rgba(const float* depth, const uint8_t* rgba, int64_t pixels,
                                                        pixel_t* out) {
-  /* blocks with nothing drawn (every depth exactly 1.0, found as compose_keys_listed finds them)
-   * only store PIXEL_EMPTY; the others one branch-free pass each; a bad depth is found
-   * afterwards, if any was seen */
-  enum { BLOCK = 16 };
+  /* blocks with nothing drawn only store PIXEL_EMPTY; the others one branch-free pass each; a
+   * bad depth is found afterwards, if any was seen */
   uint32_t bad = 0;
-  for (int64_t t0 = 0; t0 < pixels; t0 += BLOCK) {
-    const int64_t t1 = t0 + BLOCK <= pixels ? t0 + BLOCK : pixels;
-    uint32_t other = 0;
-    if (t1 - t0 == BLOCK)
-      for (int i = 0; i < BLOCK; i++) {
-        uint32_t b;
-        memcpy(&b, depth + t0 + i, 4);
-        other |= b ^ DEPTH_ONE_BITS;
-      }
-    if (t1 - t0 == BLOCK && !other) {
-      for (int i = 0; i < BLOCK; i++) out[t0 + i] = PIXEL_EMPTY;
+  for (int64_t t0 = 0; t0 < pixels; t0 += KEY_BLOCK) {
+    const int64_t t1 = t0 + KEY_BLOCK <= pixels ? t0 + KEY_BLOCK : pixels;
+    if (t1 - t0 == KEY_BLOCK && !block_drawn(depth + t0)) {
+      for (int i = 0; i < KEY_BLOCK; i++) out[t0 + i] = PIXEL_EMPTY;
       continue;
     }
     for (int64_t t = t0; t < t1; t++) {
-      const float z = depth[t] + 0.0f; /* -0 to +0: the key orders by the bits */
+      float z;
+      uint32_t drawn;
+      out[t] = key_at(depth, rgba, t, &z, &drawn);
       bad |= (uint32_t)!(z >= 0.0f && z <= 1.0f); /* NaN too */
-      uint32_t zbits, c;
-      memcpy(&zbits, &z, 4);
-      memcpy(&c, rgba + 4 * t, 4);
-      /* all ones (PIXEL_EMPTY) where nothing was drawn, by a mask: a select here becomes a branch
-       * that scattered tiny triangles mispredict */
-      out[t] = (((pixel_t)zbits << 32) | c) | ((pixel_t)(zbits != DEPTH_ONE_BITS) - 1);
     }
   }
   if (!bad) return -1;
@@ -372,12 +384,9 @@ PIXEL_SCREEN_LOOP int64_t compose_keys_from_depth_rgba(const float* depth, const
  * is stored always and counted only when drawn. 0, or 1 when its depth is bad. */
 static inline int key_listed(const float* depth, const uint8_t* rgba, int64_t t, pixel_t* out, uint32_t* active,
                              int64_t* n) {
-  const float z = depth[t] + 0.0f; /* -0 to +0: the key orders by the bits */
-  uint32_t zbits, c;
-  memcpy(&zbits, &z, 4);
-  memcpy(&c, rgba + 4 * t, 4);
-  const uint32_t drawn = zbits != DEPTH_ONE_BITS;
-  out[t] = (((pixel_t)zbits << 32) | c) | ((pixel_t)drawn - 1); /* all ones (PIXEL_EMPTY) if not drawn */
+  float z;
+  uint32_t drawn;
+  out[t] = key_at(depth, rgba, t, &z, &drawn);
   active[*n] = (uint32_t)t;
   *n += drawn;
   return !(z >= 0.0f && z <= 1.0f);
@@ -385,20 +394,10 @@ static inline int key_listed(const float* depth, const uint8_t* rgba, int64_t t,
 
 PIXEL_SCREEN_LOOP int64_t compose_keys_listed(const float* depth, const uint8_t* rgba, int64_t pixels, pixel_t* out,
                                               uint32_t* active, int64_t* count) {
-  enum { BLOCK = 16 };
   int64_t n = 0, t = 0;
-  for (; t + BLOCK <= pixels; t += BLOCK) {
-    /* a block is skipped when every depth is exactly 1.0: an integer OR over the bits, which
-     * vectorises at -O2 (the float tests, NaN-aware, do not); anything else, bad depths
-     * included, goes pixel by pixel */
-    uint32_t other = 0;
-    for (int i = 0; i < BLOCK; i++) {
-      uint32_t b;
-      memcpy(&b, depth + t + i, 4);
-      other |= b ^ DEPTH_ONE_BITS;
-    }
-    if (!other) continue;
-    for (int i = 0; i < BLOCK; i++)
+  for (; t + KEY_BLOCK <= pixels; t += KEY_BLOCK) {
+    if (!block_drawn(depth + t)) continue; /* anything else, bad depths included, pixel by pixel */
+    for (int i = 0; i < KEY_BLOCK; i++)
       if (key_listed(depth, rgba, t + i, out, active, &n)) {
         *count = n;
         return t + i;

@@ -284,11 +284,12 @@ void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels
  * bytes per pixel into out, PIXEL_EMPTY where the depth is 1.0. Returns -1, or the index of the
  * first pixel whose depth is NaN or outside [0, 1] (-0 counts as 0). */
 int64_t compose_keys_from_depth_rgba(const float* depth, const uint8_t* rgba, int64_t pixels, pixel_t* out);
-/* The same for an out that is all PIXEL_EMPTY already: only the drawn pixels (depth below 1.0)
- * are written, and their indices go into active (room for `pixels`), in increasing order;
- * *count gets how many. The depths are read once, in blocks, and a block with nothing drawn costs
- * no write: O(screen) reads of 4 bytes, O(drawn) writes. On a bad depth it returns that index
- * with *count the pixels written so far (the caller resets them). */
+/* The same for an out that is all PIXEL_EMPTY already: the drawn pixels (depth below 1.0) get
+ * their keys and their indices go into active (room for `pixels`), in increasing order; *count
+ * gets how many. The depths are read once, in blocks of 16; a block with nothing drawn costs no
+ * write, a block with something drawn is rewritten whole (PIXEL_EMPTY where nothing was). On a
+ * bad depth it returns that index with *count the pixels written so far (the caller resets
+ * them). */
 int64_t compose_keys_listed(const float* depth, const uint8_t* rgba, int64_t pixels, pixel_t* out,
                             uint32_t* active, int64_t* count);
 

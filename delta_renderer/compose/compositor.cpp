@@ -16,8 +16,8 @@ struct DeltaCompositor {
   pixel_t* zbuf; /* this rank's image as keys, composed in place */
   /* a scheme that names what its composition wrote (compose_scheme_clears_written) keeps zbuf
    * empty between pictures: only the drawn pixels become keys, listed in active for its queues
-   * and boxes (§4.5's way, as the renderer's tracked Z-buffer), and are reset afterwards */
-  int sparse;
+   * and boxes (§4.5's way, as the renderer's tracked Z-buffer), and are reset afterwards; the
+   * other schemes have no list (NULL) and get every pixel as a key */
   uint32_t* active;
   int64_t active_count;
 };
@@ -63,16 +63,16 @@ DeltaCompositor* delta_compositor_create(int width, int height, const char* sche
     return NULL;
   }
   const int64_t pixels = (int64_t)width * height;
-  c->sparse = compose_scheme_clears_written(opt.scheme);
+  const int sparse = compose_scheme_clears_written(opt.scheme);
   c->zbuf = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)pixels);
-  if (c->sparse) c->active = (uint32_t*)malloc(sizeof(uint32_t) * (size_t)pixels);
-  const int no_memory = !c->zbuf || (c->sparse && !c->active);
+  if (sparse) c->active = (uint32_t*)malloc(sizeof(uint32_t) * (size_t)pixels);
+  const int no_memory = !c->zbuf || (sparse && !c->active);
   if (no_memory || gather_init(&c->gather, &c->ctx.map, me, GATHER_FULL, err, errlen) != 0) {
     if (no_memory) snprintf(err, errlen, "compose: out of memory for a %d x %d image", width, height);
     delta_compositor_destroy(c);
     return NULL;
   }
-  if (c->sparse)
+  if (c->active)
     for (int64_t t = 0; t < pixels; t++) c->zbuf[t] = PIXEL_EMPTY;
   return c;
 }
@@ -109,13 +109,13 @@ int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsig
   const int64_t pixels = c->ctx.screen_pixels;
   const int me = c->ctx.my_node;
   double t0 = dclock();
-  int64_t bad = c->sparse ? compose_keys_listed(depth, rgba, pixels, c->zbuf, c->active, &c->active_count)
+  int64_t bad = c->active ? compose_keys_listed(depth, rgba, pixels, c->zbuf, c->active, &c->active_count)
                           : compose_keys_from_depth_rgba(depth, rgba, pixels, c->zbuf);
   /* a bad image on one rank must stop every rank before any sends: one agreement */
   long failed[1] = {bad >= 0 ? me + 1 : 0}, work[1];
   gihigh(failed, 1, work);
   if (failed[0]) {
-    if (c->sparse) reset_sparse(c); /* nothing composed: clears this rank's keys alone */
+    if (c->active) reset_sparse(c); /* nothing composed: clears this rank's keys alone */
     if (bad >= 0)
       snprintf(err, errlen, "compose: rank %d: the depth at row %lld, column %lld is %g; depths must lie in [0, 1]",
                me, (long long)(bad / c->ctx.opt.width), (long long)(bad % c->ctx.opt.width), (double)depth[bad]);
@@ -125,10 +125,10 @@ int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsig
     return -1;
   }
   double t1 = dclock(), prepared;
-  compose_frame_listed(&c->ctx, c->zbuf, c->sparse ? c->active : NULL, c->active_count, &prepared);
+  compose_frame_listed(&c->ctx, c->zbuf, c->active, c->active_count, &prepared);
   double t2 = dclock();
   const uint8_t* gathered = gather_to_node0(&c->gather, &c->ctx.map, me, c->zbuf, background);
-  if (c->sparse) reset_sparse(c); /* the gathered picture is the gather's own buffer */
+  if (c->active) reset_sparse(c); /* the gathered picture is the gather's own buffer */
   double t3 = dclock();
   if (me == 0 && picture) memcpy(picture, gathered, (size_t)pixels * 3);
   if (times) {

@@ -106,6 +106,10 @@ static void receive_part(GatherContext* g, long type, const RunSet* s, const Pix
 /* GATHER_RUNS: the drawn pixels of a part into g->scratch as a message; returns its bytes. The
  * part is the runs' pixels in order; drawn means not PIXEL_EMPTY in zbuf, or, from a picture
  * (zbuf NULL), a colour other than the background (the same picture either way). */
+static inline int drawn_at(const pixel_t* zbuf, const uint8_t* image, const uint8_t bg[3], int32_t t) {
+  return zbuf ? zbuf[t] != PIXEL_EMPTY : memcmp(image + RGB_BYTES * (size_t)t, bg, RGB_BYTES) != 0;
+}
+
 static int64_t pack_drawn_runs(GatherContext* g, const pixel_t* zbuf, const uint8_t* image, const PixelRun* runs,
                                int32_t count, const uint8_t bg[3]) {
   uint8_t* colours = g->scratch + sizeof(SpanHeader);
@@ -114,27 +118,15 @@ static int64_t pack_drawn_runs(GatherContext* g, const pixel_t* zbuf, const uint
     const int32_t b = runs[k].begin, e = runs[k].end;
     int32_t t = b;
     while (t < e) {
-      if (zbuf) {
-        while (t < e && zbuf[t] == PIXEL_EMPTY) t++;
-      } else {
-        while (t < e && !memcmp(image + RGB_BYTES * (size_t)t, bg, RGB_BYTES)) t++;
-      }
+      while (t < e && !drawn_at(zbuf, image, bg, t)) t++;
       if (t == e) break;
       const int32_t start = t;
       for (;;) { /* a gap shorter than GATHER_GAP goes along, as background colours */
-        if (zbuf) {
-          while (t < e && zbuf[t] != PIXEL_EMPTY) t++;
-        } else {
-          while (t < e && memcmp(image + RGB_BYTES * (size_t)t, bg, RGB_BYTES)) t++;
-        }
-        int32_t g = t;
-        if (zbuf) {
-          while (g < e && g - t < GATHER_GAP && zbuf[g] == PIXEL_EMPTY) g++;
-        } else {
-          while (g < e && g - t < GATHER_GAP && !memcmp(image + RGB_BYTES * (size_t)g, bg, RGB_BYTES)) g++;
-        }
-        if (g == t || g == e || g - t == GATHER_GAP) break;
-        t = g;
+        while (t < e && drawn_at(zbuf, image, bg, t)) t++;
+        int32_t gap_end = t;
+        while (gap_end < e && gap_end - t < GATHER_GAP && !drawn_at(zbuf, image, bg, gap_end)) gap_end++;
+        if (gap_end == t || gap_end == e || gap_end - t == GATHER_GAP) break;
+        t = gap_end;
       }
       if (zbuf)
         resolve_rgb8(zbuf + start, t - start, bg, colours + RGB_BYTES * (size_t)pixels);
@@ -203,38 +195,16 @@ static void fill_background(uint8_t* image, const PixelRun* runs, int32_t count,
     for (int32_t t = runs[k].begin; t < runs[k].end; t++) memcpy(image + RGB_BYTES * (size_t)t, bg, RGB_BYTES);
 }
 
-/* GATHER_RUNS (gather_to_node0's second half): the same two steps, with runs. */
-static const uint8_t* gather_runs(GatherContext* g, const RegionMap* map, int my_node, const pixel_t* zbuf,
-                                  const uint8_t background[3]) {
-  const int c = map->cols, r = map->rows;
-  const int i = my_node / c, j = my_node % c;
-  const RunSet* own = &map->node_sets[my_node];
-  const PixelRun* runs = region_node_runs(map, my_node);
-  if (j != 0) {
-    send_message(g, MSG_GATHER_X + j, pack_drawn_runs(g, zbuf, NULL, runs, own->count, background), (long)i * c);
-    return NULL;
+/* One part from node `from` into the picture, by the way the gather was set up (the runs' part
+ * starts as the background). */
+static void take_part(GatherContext* g, long type, const RunSet* s, const PixelRun* runs, long from,
+                      const uint8_t background[3]) {
+  if (g->collect == GATHER_RUNS) {
+    fill_background(g->image, runs, s->count, background);
+    receive_runs(g, type, s, runs, from);
+  } else {
+    receive_part(g, type, s, runs, from);
   }
-  /* column 0: the row's other parts start as the background, its own part is resolved whole */
-  for (int jj = 1; jj < c; jj++) {
-    const int node = i * c + jj;
-    fill_background(g->image, region_node_runs(map, node), map->node_sets[node].count, background);
-  }
-  for (int32_t k = 0; k < own->count; k++)
-    resolve_rgb8(zbuf + runs[k].begin, runs[k].end - runs[k].begin, background, g->image + RGB_BYTES * runs[k].begin);
-  for (int jj = 1; jj < c; jj++) {
-    const int node = i * c + jj;
-    receive_runs(g, MSG_GATHER_X + jj, &map->node_sets[node], region_node_runs(map, node), node);
-  }
-  if (i != 0) {
-    const int64_t bytes = pack_drawn_runs(g, NULL, g->image, region_row_runs(map, i), map->row_sets[i].count, background);
-    send_message(g, MSG_GATHER_Y + i, bytes, 0);
-    return NULL;
-  }
-  for (int ii = 1; ii < r; ii++) {
-    fill_background(g->image, region_row_runs(map, ii), map->row_sets[ii].count, background);
-    receive_runs(g, MSG_GATHER_Y + ii, &map->row_sets[ii], region_row_runs(map, ii), (long)ii * c);
-  }
-  return g->image;
 }
 
 const uint8_t* gather_to_node0(GatherContext* g, const RegionMap* map, int my_node, const pixel_t* zbuf,
@@ -249,27 +219,30 @@ const uint8_t* gather_to_node0(GatherContext* g, const RegionMap* map, int my_no
     resolve_rgb8(zbuf, (int64_t)map->width * map->height, background, g->image);
     return g->image;
   }
-  if (g->collect == GATHER_RUNS) return gather_runs(g, map, my_node, zbuf, background);
+  const PixelRun* runs = region_node_runs(map, my_node);
+  const int as_runs = g->collect == GATHER_RUNS;
   if (j != 0) {
-    int64_t n = pack_colours(zbuf, region_node_runs(map, my_node), own->count, background, g->scratch);
-    send_message(g, MSG_GATHER_X + j, n * RGB_BYTES, (long)i * c);
+    const int64_t bytes = as_runs ? pack_drawn_runs(g, zbuf, NULL, runs, own->count, background)
+                                  : pack_colours(zbuf, runs, own->count, background, g->scratch) * RGB_BYTES;
+    send_message(g, MSG_GATHER_X + j, bytes, (long)i * c);
     return NULL;
   }
   /* column 0: its own part, then its row's, into the picture */
-  const PixelRun* runs = region_node_runs(map, my_node);
   for (int32_t k = 0; k < own->count; k++)
     resolve_rgb8(zbuf + runs[k].begin, runs[k].end - runs[k].begin, background, g->image + RGB_BYTES * runs[k].begin);
   for (int jj = 1; jj < c; jj++) {
     const int node = i * c + jj;
-    receive_part(g, MSG_GATHER_X + jj, &map->node_sets[node], region_node_runs(map, node), node);
+    take_part(g, MSG_GATHER_X + jj, &map->node_sets[node], region_node_runs(map, node), node, background);
   }
   if (i != 0) {
     const RunSet* s = &map->row_sets[i];
-    int64_t n = copy_runs(g->image, region_row_runs(map, i), s->count, g->scratch, 0);
-    send_message(g, MSG_GATHER_Y + i, n * RGB_BYTES, 0);
+    const PixelRun* row = region_row_runs(map, i);
+    const int64_t bytes = as_runs ? pack_drawn_runs(g, NULL, g->image, row, s->count, background)
+                                  : copy_runs(g->image, row, s->count, g->scratch, 0) * RGB_BYTES;
+    send_message(g, MSG_GATHER_Y + i, bytes, 0);
     return NULL;
   }
   for (int ii = 1; ii < r; ii++)
-    receive_part(g, MSG_GATHER_Y + ii, &map->row_sets[ii], region_row_runs(map, ii), (long)ii * c);
+    take_part(g, MSG_GATHER_Y + ii, &map->row_sets[ii], region_row_runs(map, ii), (long)ii * c, background);
   return g->image;
 }
