@@ -2,6 +2,8 @@
  * (docs/COMPOSITION.md, "Composing another renderer's images"): the conversion of every pixel
  * (compose_keys_from_depth_rgba, the schemes that take a whole key image) against the listed
  * one (compose_keys_listed: only the drawn pixels, into an empty image, and their reset after),
+ * and what direct send does instead of either (direct_buffers.h: the runs packed from the buffers,
+ * rank 0's picture painted from them),
  * on one process. Prints figures; never fails on speed.
  *
  *   keys_bench [FILE.zc --size WxH] [--repeat K]
@@ -13,6 +15,8 @@
 #include <string.h>
 
 #include "compose.h"
+#include "direct_buffers.h"
+#include "span_image.h"
 #include "nx.h"
 
 static int cmp_double(const void* a, const void* b) {
@@ -52,7 +56,12 @@ int main(int argc, char** argv) {
   uint32_t* active = (uint32_t*)malloc(sizeof(uint32_t) * (size_t)pixels);
   double* t_full = (double*)malloc(sizeof(double) * (size_t)repeat);
   double* t_listed = (double*)malloc(sizeof(double) * (size_t)repeat);
-  if (!depth || !rgba || !keys || !active || !t_full || !t_listed) {
+  double* t_pack = (double*)malloc(sizeof(double) * (size_t)repeat);
+  double* t_paint = (double*)malloc(sizeof(double) * (size_t)repeat);
+  unsigned char* msg = (unsigned char*)malloc((size_t)span_message_capacity(pixels));
+  SpanRun* runs = (SpanRun*)malloc(sizeof(SpanRun) * ((size_t)pixels / 2 + 2));
+  uint8_t* picture = (uint8_t*)malloc(3 * (size_t)pixels);
+  if (!depth || !rgba || !keys || !active || !t_full || !t_listed || !t_pack || !t_paint || !msg || !runs || !picture) {
     fprintf(stderr, "keys_bench: out of memory\n");
     return 1;
   }
@@ -85,16 +94,31 @@ int main(int argc, char** argv) {
     compose_keys_listed(depth, rgba, pixels, keys, active, &drawn);
     for (int64_t i = 0; i < drawn; i++) keys[active[i]] = PIXEL_EMPTY;
     t_listed[k] = dclock() - t0;
+    int64_t packed = 0, bad = -1;
+    t0 = dclock();
+    span_pack_buffers(depth, rgba, 0, pixels, msg, runs, &packed, &bad);
+    t_pack[k] = dclock() - t0;
+    const uint8_t background[3] = {0, 0, 0};
+    t0 = dclock();
+    direct_paint_picture(depth, rgba, pixels, background, picture);
+    t_paint[k] = dclock() - t0;
   }
   printf("keys_bench: %s, %d x %d, %lld pixels drawn (%.1f%%), %d runs each\n", file ? file : "synthetic disc",
          width, height, (long long)drawn, 100.0 * (double)drawn / (double)pixels, repeat);
   print_times("every pixel (full conversion):", t_full, repeat);
   print_times("drawn pixels (listed, and reset):", t_listed, repeat);
+  print_times("runs from the buffers (direct's):", t_pack, repeat);
+  print_times("picture from the buffers (rank 0):", t_paint, repeat);
   free(depth);
   free(rgba);
   free(keys);
   free(active);
   free(t_full);
   free(t_listed);
+  free(t_pack);
+  free(t_paint);
+  free(msg);
+  free(runs);
+  free(picture);
   return 0;
 }

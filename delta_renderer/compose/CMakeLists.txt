@@ -3,7 +3,7 @@
 add_library(delta_compose STATIC
   compose.cpp compose_frame.cpp compose_fatal.cpp compositor.cpp
   compose_bs.cpp compose_pp.cpp compose_ppb.cpp compose_dpf.cpp compose_dpfs.cpp compose_direct.cpp span_image.cpp
-  compose_radixk.cpp compose_swap23.cpp span_exchange.cpp
+  compose_radixk.cpp compose_swap23.cpp span_exchange.cpp direct_buffers.cpp
   region_map.cpp bbox.cpp pixel_queue.cpp sparse_buffer.cpp gather.cpp)
 target_include_directories(delta_compose PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}>
                                                 $<INSTALL_INTERFACE:include/delta_compose>)

@@ -1,6 +1,7 @@
 /* compose.cpp: the composition contract of §4 -- scheme names, set-up of the regions and the
  * bounded buffers every scheme uses, the per-frame entry point and the serial reference. */
 #include "compose.h"
+#include "depth_keys.h"
 #include "span_image.h"
 #include "sparse_buffer.h"
 #include "nx.h"
@@ -194,7 +195,10 @@ static int init_span_steps(ComposeContext* ctx, int64_t piece_pixels) {
   for (int k = 0; k < 2; k++) ctx->span_recv[k] = (unsigned char*)sparse_buffer_alloc((size_t)ctx->span_capacity);
   ctx->span_pieces = (SpanPiece*)malloc(2 * (size_t)ctx->num_nodes * sizeof(SpanPiece));
   ctx->span_slot = (int32_t*)malloc((size_t)ctx->num_nodes * sizeof(int32_t));
-  if (!ctx->span_send || !ctx->span_recv[0] || !ctx->span_recv[1] || !ctx->span_pieces || !ctx->span_slot) return -1;
+  ctx->span_runs = (SpanRun*)malloc(((size_t)piece_pixels / 2 + 2) * sizeof(SpanRun));
+  if (!ctx->span_send || !ctx->span_recv[0] || !ctx->span_recv[1] || !ctx->span_pieces || !ctx->span_slot ||
+      !ctx->span_runs)
+    return -1;
   for (int n = 0; n < ctx->num_nodes; n++) ctx->span_slot[n] = -1;
   return 0;
 }
@@ -291,6 +295,7 @@ void compose_free(ComposeContext* ctx) {
   for (int k = 0; k < 2; k++) sparse_buffer_free(ctx->span_recv[k], (size_t)ctx->span_capacity);
   free(ctx->span_pieces);
   free(ctx->span_slot);
+  free(ctx->span_runs);
   free(ctx->ring_boxes);
   for (int k = 0; k < 2; k++) pmb_free(&ctx->msg_recv[k]);
   sparse_buffer_free(ctx->queue_store, (size_t)ctx->queue_store_bytes);
@@ -328,31 +333,11 @@ void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels
   for (int64_t t = 0; t < pixels; t++) acc[t] = pixel_min(acc[t], subimage[t]);
 }
 
-#define DEPTH_ONE_BITS 0x3f800000u /* 1.0f */
-enum { KEY_BLOCK = 16 };
-
-/* 1 unless every depth of depth[0, KEY_BLOCK) is exactly 1.0 (nothing drawn): an integer OR over
- * the bits, which vectorises at -O2 (the float tests, NaN-aware, do not). */
-static inline uint32_t block_drawn(const float* depth) {
-  uint32_t other = 0;
-  for (int i = 0; i < KEY_BLOCK; i++) {
-    uint32_t b;
-    memcpy(&b, depth + i, 4);
-    other |= b ^ DEPTH_ONE_BITS;
-  }
-  return other != 0;
-}
-
-/* Pixel t's key, or PIXEL_EMPTY where nothing was drawn, by a mask (a select here becomes a
- * branch that scattered tiny triangles mispredict); *z gets its depth, -0 made +0 (the key
- * orders by the bits), *drawn 1 where its depth is not 1.0. */
-static inline pixel_t key_at(const float* depth, const uint8_t* rgba, int64_t t, float* z, uint32_t* drawn) {
-  *z = depth[t] + 0.0f;
-  uint32_t zbits, c;
-  memcpy(&zbits, z, 4);
-  memcpy(&c, rgba + 4 * t, 4);
-  *drawn = zbits != DEPTH_ONE_BITS;
-  return (((pixel_t)zbits << 32) | c) | ((pixel_t)*drawn - 1); /* all ones (PIXEL_EMPTY) if not drawn */
+/* The first bad depth of depth[begin, end), or -1. */
+static int64_t first_bad_depth(const float* depth, int64_t begin, int64_t end) {
+  for (int64_t t = begin; t < end; t++)
+    if (depth_bad(depth[t])) return t;
+  return -1;
 }
 
 PIXEL_SCREEN_LOOP int64_t compose_keys_from_depth_rgba(const float* depth, const uint8_t* rgba, int64_t pixels,
@@ -366,48 +351,42 @@ PIXEL_SCREEN_LOOP int64_t compose_keys_from_depth_rgba(const float* depth, const
       for (int i = 0; i < KEY_BLOCK; i++) out[t0 + i] = PIXEL_EMPTY;
       continue;
     }
-    for (int64_t t = t0; t < t1; t++) {
-      float z;
-      uint32_t drawn;
-      out[t] = key_at(depth, rgba, t, &z, &drawn);
-      bad |= (uint32_t)!(z >= 0.0f && z <= 1.0f); /* NaN too */
-    }
+    pixel_t block[KEY_BLOCK];
+    uint32_t bad_here;
+    if (t1 - t0 == KEY_BLOCK)
+      block_keys(depth, rgba, t0, KEY_BLOCK, block, &bad_here);
+    else
+      block_keys(depth, rgba, t0, (int)(t1 - t0), block, &bad_here);
+    memcpy(out + t0, block, sizeof(pixel_t) * (size_t)(t1 - t0));
+    bad |= bad_here;
   }
-  if (!bad) return -1;
-  for (int64_t t = 0; t < pixels; t++)
-    if (!(depth[t] >= 0.0f && depth[t] <= 1.0f)) return t;
-  return -1;
-}
-
-/* Pixel t into out and active if drawn, without a branch (drawn and empty pixels mix
- * unpredictably in a block of tiny triangles): out[t] is rewritten either way, and the index
- * is stored always and counted only when drawn. 0, or 1 when its depth is bad. */
-static inline int key_listed(const float* depth, const uint8_t* rgba, int64_t t, pixel_t* out, uint32_t* active,
-                             int64_t* n) {
-  float z;
-  uint32_t drawn;
-  out[t] = key_at(depth, rgba, t, &z, &drawn);
-  active[*n] = (uint32_t)t;
-  *n += drawn;
-  return !(z >= 0.0f && z <= 1.0f);
+  return bad ? first_bad_depth(depth, 0, pixels) : -1;
 }
 
 PIXEL_SCREEN_LOOP int64_t compose_keys_listed(const float* depth, const uint8_t* rgba, int64_t pixels, pixel_t* out,
                                               uint32_t* active, int64_t* count) {
-  int64_t n = 0, t = 0;
-  for (; t + KEY_BLOCK <= pixels; t += KEY_BLOCK) {
-    if (!block_drawn(depth + t)) continue; /* anything else, bad depths included, pixel by pixel */
-    for (int i = 0; i < KEY_BLOCK; i++)
-      if (key_listed(depth, rgba, t + i, out, active, &n)) {
-        *count = n;
-        return t + i;
-      }
-  }
-  for (; t < pixels; t++)
-    if (key_listed(depth, rgba, t, out, active, &n)) {
+  /* a drawn block: its keys in one pass that vectorises (empty where not drawn, which out holds
+   * there already), then its drawn pixels' indices listed without a branch (drawn and empty
+   * pixels mix unpredictably in a block of tiny triangles): stored always, counted if drawn */
+  int64_t n = 0;
+  for (int64_t t0 = 0; t0 < pixels; t0 += KEY_BLOCK) {
+    const int64_t t1 = t0 + KEY_BLOCK <= pixels ? t0 + KEY_BLOCK : pixels;
+    if (t1 - t0 == KEY_BLOCK && !block_drawn(depth + t0)) continue;
+    pixel_t block[KEY_BLOCK];
+    uint32_t bad;
+    const uint32_t mask = t1 - t0 == KEY_BLOCK ? block_keys(depth, rgba, t0, KEY_BLOCK, block, &bad)
+                                               : block_keys(depth, rgba, t0, (int)(t1 - t0), block, &bad);
+    memcpy(out + t0, block, sizeof(pixel_t) * (size_t)(t1 - t0));
+    if (bad) { /* out empty again where this block wrote: the caller clears only what is listed */
+      for (int64_t t = t0; t < t1; t++) out[t] = PIXEL_EMPTY;
       *count = n;
-      return t;
+      return first_bad_depth(depth, t0, t1);
     }
+    for (int64_t t = t0; t < t1; t++) {
+      active[n] = (uint32_t)t;
+      n += (mask >> (t - t0)) & 1;
+    }
+  }
   *count = n;
   return -1;
 }

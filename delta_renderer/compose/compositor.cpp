@@ -1,7 +1,9 @@
 /* compositor.cpp: the library face of the composition (delta_compose.h): any renderer's depth and
- * RGBA buffers into pixel keys, the scheme of compose.h, the gather of gather.h, and the times. */
+ * RGBA buffers into pixel keys, the scheme of compose.h, the gather of gather.h, and the times.
+ * Direct send takes no key image: it works from the buffers themselves (direct_buffers.h). */
 #include "delta_compose.h"
 #include "compose.h"
+#include "direct_buffers.h"
 #include "gather.h"
 #include "logical_mesh.h"
 #include "nx.h"
@@ -20,6 +22,10 @@ struct DeltaCompositor {
    * other schemes have no list (NULL) and get every pixel as a key */
   uint32_t* active;
   int64_t active_count;
+  /* direct send: zbuf is empty but where other ranks' pixels land on rank 0, listed in active;
+   * own_picture is rank 0's picture when the caller passes none */
+  int direct;
+  uint8_t* own_picture;
 };
 
 /* Empties zbuf again after a sparse picture: what the composition wrote and this rank's own. */
@@ -63,10 +69,12 @@ DeltaCompositor* delta_compositor_create(int width, int height, const char* sche
     return NULL;
   }
   const int64_t pixels = (int64_t)width * height;
-  const int sparse = compose_scheme_clears_written(opt.scheme);
+  c->direct = opt.scheme == SCHEME_DIRECT;
+  const int sparse = compose_scheme_clears_written(opt.scheme) || c->direct;
   c->zbuf = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)pixels);
   if (sparse) c->active = (uint32_t*)malloc(sizeof(uint32_t) * (size_t)pixels);
-  const int no_memory = !c->zbuf || (sparse && !c->active);
+  if (c->direct && me == 0) c->own_picture = (uint8_t*)malloc(3 * (size_t)pixels);
+  const int no_memory = !c->zbuf || (sparse && !c->active) || (c->direct && me == 0 && !c->own_picture);
   if (no_memory || gather_init(&c->gather, &c->ctx.map, me, GATHER_FULL, err, errlen) != 0) {
     if (no_memory) snprintf(err, errlen, "compose: out of memory for a %d x %d image", width, height);
     delta_compositor_destroy(c);
@@ -100,28 +108,66 @@ void delta_compositor_destroy(DeltaCompositor* c) {
   compose_free(&c->ctx);
   free(c->zbuf);
   free(c->active);
+  free(c->own_picture);
   free(c);
+}
+
+/* Every rank learns whether any rank's image was bad (bad >= 0: its first bad pixel), before any
+ * rank sends: one agreement. 0 when none was, else -1 with the message in err. */
+static int agree_images_good(DeltaCompositor* c, int64_t bad, const float* depth, char* err, size_t errlen) {
+  const int me = c->ctx.my_node;
+  long failed[1] = {bad >= 0 ? me + 1 : 0}, work[1];
+  gihigh(failed, 1, work);
+  if (!failed[0]) return 0;
+  if (bad >= 0)
+    snprintf(err, errlen, "compose: rank %d: the depth at row %lld, column %lld is %g; depths must lie in [0, 1]", me,
+             (long long)(bad / c->ctx.opt.width), (long long)(bad % c->ctx.opt.width), (double)depth[bad]);
+  else
+    snprintf(err, errlen, "compose: rank %ld's image is bad (its message says why); nothing composed", failed[0] - 1);
+  return -1;
+}
+
+/* The parts of one picture, each the maximum over ranks (a collective: every rank, or none). */
+static void report_times(DeltaComposeTimes* times, double prepare, double compose, double collect, double total) {
+  double m[4] = {prepare, compose, collect, total}, w4[4];
+  gdhigh(m, 4, w4);
+  times->prepare_s = m[0];
+  times->compose_s = m[1];
+  times->collect_s = m[2];
+  times->total_s = m[3];
+}
+
+/* Direct send from the buffers (direct_buffers.h): rank 0 paints into the picture itself. */
+static int compose_direct_from_buffers(DeltaCompositor* c, const float* depth, const unsigned char* rgba,
+                                       const unsigned char background[3], unsigned char* picture,
+                                       DeltaComposeTimes* times, char* err, size_t errlen) {
+  const int me = c->ctx.my_node;
+  uint8_t* out = me == 0 ? (picture ? picture : c->own_picture) : NULL;
+  double t0 = dclock();
+  int64_t bytes = 0;
+  const int64_t bad = direct_buffers_prepare(&c->ctx, depth, rgba, background, out, &bytes);
+  if (agree_images_good(c, bad, depth, err, errlen) != 0) return -1; /* zbuf untouched yet */
+  double t1 = dclock();
+  int64_t touched = 0;
+  direct_buffers_exchange(&c->ctx, bytes, c->zbuf, depth, rgba, background, out, c->active, &touched);
+  double t2 = dclock();
+  if (me == 0) direct_buffers_finish(c->zbuf, c->active, touched, out);
+  double t3 = dclock();
+  if (times) report_times(times, t1 - t0, t2 - t1, t3 - t2, t3 - t0);
+  return 0;
 }
 
 int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsigned char* rgba,
                              const unsigned char background[3], unsigned char* picture,
                              DeltaComposeTimes* times, char* err, size_t errlen) {
+  if (c->direct) return compose_direct_from_buffers(c, depth, rgba, background, picture, times, err, errlen);
   const int64_t pixels = c->ctx.screen_pixels;
   const int me = c->ctx.my_node;
   double t0 = dclock();
   int64_t bad = c->active ? compose_keys_listed(depth, rgba, pixels, c->zbuf, c->active, &c->active_count)
                           : compose_keys_from_depth_rgba(depth, rgba, pixels, c->zbuf);
-  /* a bad image on one rank must stop every rank before any sends: one agreement */
-  long failed[1] = {bad >= 0 ? me + 1 : 0}, work[1];
-  gihigh(failed, 1, work);
-  if (failed[0]) {
+  if (agree_images_good(c, bad, depth, err, errlen) != 0) {
     if (c->active) reset_sparse(c); /* nothing composed: clears this rank's keys alone */
-    if (bad >= 0)
-      snprintf(err, errlen, "compose: rank %d: the depth at row %lld, column %lld is %g; depths must lie in [0, 1]",
-               me, (long long)(bad / c->ctx.opt.width), (long long)(bad % c->ctx.opt.width), (double)depth[bad]);
-    else
-      snprintf(err, errlen, "compose: rank %ld's image is bad (its message says why); nothing composed",
-               failed[0] - 1);
     return -1;
   }
   double t1 = dclock(), prepared;
@@ -131,13 +177,6 @@ int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsig
   if (c->active) reset_sparse(c); /* the gathered picture is the gather's own buffer */
   double t3 = dclock();
   if (me == 0 && picture) memcpy(picture, gathered, (size_t)pixels * 3);
-  if (times) {
-    double m[4] = {(t1 - t0) + (prepared - t1), t2 - prepared, t3 - t2, t3 - t0}, w4[4];
-    gdhigh(m, 4, w4);
-    times->prepare_s = m[0];
-    times->compose_s = m[1];
-    times->collect_s = m[2];
-    times->total_s = m[3];
-  }
+  if (times) report_times(times, (t1 - t0) + (prepared - t1), t2 - prepared, t3 - t2, t3 - t0);
   return 0;
 }

@@ -12,7 +12,7 @@ void span_exchange(ComposeContext* ctx, pixel_t* zbuf, long type, const SpanPiec
   for (int m = 0; m < nrecvs; m++) ctx->span_slot[recvs[m].node] = m;
   for (int s = 0; s < nsends; s++) {
     int64_t active = 0;
-    const int64_t bytes = span_pack(zbuf, sends[s].begin, sends[s].end, ctx->span_send, &active);
+    const int64_t bytes = span_pack(zbuf, sends[s].begin, sends[s].end, ctx->span_send, ctx->span_runs, &active);
     c->pixels_scanned += sends[s].end - sends[s].begin;
     c->bytes_packed += bytes;
     compose_charge(ctx); /* the packing, before the message leaves */

@@ -1,34 +1,91 @@
 /* span_image.cpp: active pixels as runs (span_image.h). */
 #include "span_image.h"
 #include "compose_fatal.h"
+#include "depth_keys.h"
 
 #include <string.h>
 
-int64_t span_pack(const pixel_t* zbuf, int64_t begin, int64_t end, unsigned char* msg, int64_t* active) {
-  /* runs first: a pass that finds them, then the keys copied run by run */
-  SpanRun* runs = (SpanRun*)(msg + sizeof(SpanHeader));
+/* The header and the runs after the keys; returns the message's length. */
+static int64_t span_finish(unsigned char* msg, const SpanRun* runs, uint32_t spans, int64_t pixels) {
+  const SpanHeader h = {spans, (uint32_t)pixels};
+  memcpy(msg, &h, sizeof h);
+  memcpy(msg + sizeof h + 8 * (size_t)pixels, runs, sizeof(SpanRun) * spans);
+  return (int64_t)sizeof h + 8 * pixels + (int64_t)sizeof(SpanRun) * spans;
+}
+
+int64_t span_pack(const pixel_t* zbuf, int64_t begin, int64_t end, unsigned char* msg, SpanRun* runs,
+                  int64_t* active) {
+  /* one pass: each run's keys copied as it is found, its place noted for the tail */
+  unsigned char* keys = msg + sizeof(SpanHeader);
   uint32_t spans = 0;
   int64_t pixels = 0;
   int64_t t = begin;
   while (t < end) {
+    while (t + 4 <= end && (zbuf[t] & zbuf[t + 1] & zbuf[t + 2] & zbuf[t + 3]) == PIXEL_EMPTY) t += 4;
     while (t < end && zbuf[t] == PIXEL_EMPTY) t++;
     if (t == end) break;
     const int64_t start = t;
     while (t < end && zbuf[t] != PIXEL_EMPTY) t++;
+    memcpy(keys + 8 * (size_t)pixels, zbuf + start, 8 * (size_t)(t - start));
     runs[spans].start = (uint32_t)start;
     runs[spans].length = (uint32_t)(t - start);
     spans++;
     pixels += t - start;
   }
-  unsigned char* keys = msg + sizeof(SpanHeader) + sizeof(SpanRun) * spans;
-  for (uint32_t k = 0; k < spans; k++) {
-    memcpy(keys, zbuf + runs[k].start, 8 * (size_t)runs[k].length);
-    keys += 8 * (size_t)runs[k].length;
-  }
-  SpanHeader h = {spans, (uint32_t)pixels};
-  memcpy(msg, &h, sizeof h);
   *active = pixels;
-  return (int64_t)sizeof h + (int64_t)sizeof(SpanRun) * spans + 8 * pixels;
+  return span_finish(msg, runs, spans, pixels);
+}
+
+PIXEL_SCREEN_LOOP int64_t span_pack_buffers(const float* depth, const uint8_t* rgba, int64_t begin, int64_t end,
+                                            unsigned char* msg, SpanRun* runs, int64_t* active, int64_t* bad) {
+  /* Blocks with nothing drawn are skipped on one integer OR. A drawn block: its keys and a mask
+   * of its drawn pixels in one pass that vectorises; then, whole, its 16 keys copied at once, or
+   * else each key stored always and counted only if drawn (tiny scattered triangles mispredict
+   * a branch); its runs open where the mask goes from 0 to 1. A run's length is known only at
+   * its end, so each holds its first key's index until then. */
+  unsigned char* keys = msg + sizeof(SpanHeader);
+  int64_t n = 0, r = 0;
+  uint32_t prev = 0, bad_seen = 0; /* prev: the last pixel before the block was drawn */
+  for (int64_t t0 = begin; t0 < end; t0 += KEY_BLOCK) {
+    const int len = end - t0 < KEY_BLOCK ? (int)(end - t0) : KEY_BLOCK;
+    if (len == KEY_BLOCK && !block_drawn(depth + t0)) {
+      prev = 0;
+      continue;
+    }
+    pixel_t block[KEY_BLOCK];
+    uint32_t bad_here;
+    const uint32_t mask = len == KEY_BLOCK ? block_keys(depth, rgba, t0, KEY_BLOCK, block, &bad_here)
+                                           : block_keys(depth, rgba, t0, len, block, &bad_here);
+    bad_seen |= bad_here;
+    uint32_t starts = mask & ~((mask << 1) | prev);
+    const int64_t first = n;
+    if (mask == 0xFFFFu) {
+      memcpy(keys + 8 * (size_t)n, block, sizeof block);
+      n += KEY_BLOCK;
+    } else {
+      for (int i = 0; i < len; i++) {
+        memcpy(keys + 8 * (size_t)n, &block[i], 8);
+        n += (mask >> i) & 1;
+      }
+    }
+    for (; starts; starts &= starts - 1) {
+      const int i = __builtin_ctz(starts);
+      runs[r].start = (uint32_t)(t0 + i);
+      runs[r].length = (uint32_t)(first + __builtin_popcount(mask & ((1u << i) - 1)));
+      r++;
+    }
+    prev = (mask >> (len - 1)) & 1;
+  }
+  if (bad_seen) {
+    for (int64_t t = begin; t < end; t++)
+      if (depth_bad(depth[t])) {
+        *bad = t;
+        return -1;
+      }
+  }
+  for (int64_t k = 0; k < r; k++) runs[k].length = (uint32_t)((k + 1 < r ? runs[k + 1].length : n) - runs[k].length);
+  *active = n;
+  return span_finish(msg, runs, (uint32_t)r, n);
 }
 
 int64_t span_check(const unsigned char* msg, long bytes, int64_t begin, int64_t end, long node, long type) {
@@ -37,7 +94,7 @@ int64_t span_check(const unsigned char* msg, long bytes, int64_t begin, int64_t 
   memcpy(&h, msg, sizeof h);
   if ((int64_t)bytes != (int64_t)sizeof h + (int64_t)sizeof(SpanRun) * h.spans + 8 * (int64_t)h.pixels)
     compose_fatal(type, node, "%u spans of %u pixels do not fill its %ld bytes", h.spans, h.pixels, bytes);
-  const SpanRun* runs = (const SpanRun*)(msg + sizeof h);
+  const SpanRun* runs = (const SpanRun*)(msg + sizeof h + 8 * (size_t)h.pixels);
   int64_t at = begin, pixels = 0;
   for (uint32_t k = 0; k < h.spans; k++) {
     SpanRun r;
@@ -56,17 +113,74 @@ int64_t span_check(const unsigned char* msg, long bytes, int64_t begin, int64_t 
 int64_t span_composite(pixel_t* zbuf, const unsigned char* msg) {
   SpanHeader h;
   memcpy(&h, msg, sizeof h);
-  const SpanRun* runs = (const SpanRun*)(msg + sizeof h);
-  const unsigned char* keys = msg + sizeof h + sizeof(SpanRun) * h.spans;
+  const unsigned char* keys = msg + sizeof h;
+  const SpanRun* runs = (const SpanRun*)(keys + 8 * (size_t)h.pixels);
   for (uint32_t k = 0; k < h.spans; k++) {
-    pixel_t* dst = zbuf + runs[k].start;
-    const uint32_t n = runs[k].length;
-    for (uint32_t i = 0; i < n; i++) {
+    SpanRun r;
+    memcpy(&r, runs + k, sizeof r);
+    pixel_t* dst = zbuf + r.start;
+    for (uint32_t i = 0; i < r.length; i++) {
       pixel_t key;
       memcpy(&key, keys + 8 * (size_t)i, 8);
       dst[i] = pixel_min(dst[i], key);
     }
-    keys += 8 * (size_t)n;
+    keys += 8 * (size_t)r.length;
+  }
+  return h.pixels;
+}
+
+int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba,
+                               uint32_t* touched, int64_t* count) {
+  SpanHeader h;
+  memcpy(&h, msg, sizeof h);
+  const unsigned char* keys = msg + sizeof h;
+  const SpanRun* runs = (const SpanRun*)(keys + 8 * (size_t)h.pixels);
+  int64_t m = *count;
+  for (uint32_t k = 0; k < h.spans; k++) {
+    SpanRun r;
+    memcpy(&r, runs + k, sizeof r);
+    for (uint32_t i = 0; i < r.length; i++) {
+      const int64_t t = (int64_t)r.start + i;
+      uint32_t drawn, bad;
+      const pixel_t own = key_at(depth, rgba, t, &bad, &drawn);
+      pixel_t key;
+      memcpy(&key, keys + 8 * (size_t)i, 8);
+      const pixel_t old = zbuf[t], now = pixel_min(pixel_min(old, own), key);
+      zbuf[t] = now;
+      touched[m] = (uint32_t)t; /* listed once: when it first holds something */
+      m += (old == PIXEL_EMPTY) & (now != PIXEL_EMPTY);
+    }
+    keys += 8 * (size_t)r.length;
+  }
+  *count = m;
+  return h.pixels;
+}
+
+int64_t span_composite_final(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba,
+                             const uint8_t background[3], uint8_t* picture) {
+  SpanHeader h;
+  memcpy(&h, msg, sizeof h);
+  const unsigned char* keys = msg + sizeof h;
+  const SpanRun* runs = (const SpanRun*)(keys + 8 * (size_t)h.pixels);
+  const pixel_t bg = (pixel_t)background[0] | (pixel_t)background[1] << 8 | (pixel_t)background[2] << 16;
+  for (uint32_t k = 0; k < h.spans; k++) {
+    SpanRun r;
+    memcpy(&r, runs + k, sizeof r);
+    /* four bytes a pixel, the fourth overwritten by the next pixel's; three for the run's last */
+    uint32_t colour = 0;
+    for (uint32_t i = 0; i < r.length; i++) {
+      const int64_t t = (int64_t)r.start + i;
+      uint32_t drawn, bad;
+      const pixel_t own = key_at(depth, rgba, t, &bad, &drawn);
+      pixel_t key;
+      memcpy(&key, keys + 8 * (size_t)i, 8);
+      const pixel_t now = pixel_min(pixel_min(zbuf[t], own), key);
+      zbuf[t] = PIXEL_EMPTY;
+      colour = (uint32_t)(now == PIXEL_EMPTY ? bg : now);
+      if (i + 1 < r.length) memcpy(picture + 3 * (size_t)t, &colour, 4);
+    }
+    memcpy(picture + 3 * ((size_t)r.start + r.length - 1), &colour, 3);
+    keys += 8 * (size_t)r.length;
   }
   return h.pixels;
 }

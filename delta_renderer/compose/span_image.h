@@ -3,10 +3,11 @@
  * way, as runs of active pixels). Written once here, so every scheme that sends spans packs,
  * checks and composites them alike.
  *
- * A message: SpanHeader, then `spans` runs (start pixel index, length), then the runs' pixel
- * keys in order, 8 bytes each: 8 + 8 * spans + 8 * pixels bytes. A run holds consecutive active
- * pixels of the index range packed (row * width + column, so a run may continue onto the next
- * row); an empty image is a header alone. */
+ * A message: SpanHeader, then the runs' pixel keys in order, 8 bytes each, then `spans` runs
+ * (start pixel index, length): 8 + 8 * pixels + 8 * spans bytes, so a packer writes the keys as
+ * it finds them and appends the runs. A run holds consecutive active pixels of the index range
+ * packed (row * width + column, so a run may continue onto the next row); an empty image is a
+ * header alone. */
 #ifndef DELTA_SPAN_IMAGE_H
 #define DELTA_SPAN_IMAGE_H
 
@@ -33,8 +34,16 @@ static inline int64_t span_message_capacity(int64_t pixels) {
 }
 
 /* Packs the active pixels of zbuf[begin, end) into msg (span_message_capacity(end - begin)
- * bytes). Returns the message's length in bytes; *active gets its pixels. */
-int64_t span_pack(const pixel_t* zbuf, int64_t begin, int64_t end, unsigned char* msg, int64_t* active);
+ * bytes), its runs gathered in runs (room for (end - begin) / 2 + 1) first. Returns the
+ * message's length in bytes; *active gets its pixels. */
+int64_t span_pack(const pixel_t* zbuf, int64_t begin, int64_t end, unsigned char* msg, SpanRun* runs,
+                  int64_t* active);
+
+/* The same message straight from a renderer's buffers (depth_keys.h: drawn where the depth is not
+ * 1.0), without a key image: what the compositor's direct send packs. Returns the length, or -1
+ * with *bad the first pixel whose depth is bad (then msg holds nothing usable). */
+int64_t span_pack_buffers(const float* depth, const uint8_t* rgba, int64_t begin, int64_t end, unsigned char* msg,
+                          SpanRun* runs, int64_t* active, int64_t* bad);
 
 /* Checks a received message of `bytes` bytes from node against an image of screen_pixels: its
  * length, its runs inside [begin, end) in increasing order, their pixels adding up. Ends the job
@@ -43,5 +52,19 @@ int64_t span_check(const unsigned char* msg, long bytes, int64_t begin, int64_t 
 
 /* Composites a checked message into zbuf (the unsigned minimum per pixel). Returns the pixels. */
 int64_t span_composite(pixel_t* zbuf, const unsigned char* msg);
+
+/* Composites a checked message into zbuf, an image kept empty but where earlier messages of this
+ * picture landed, with this node's own image still in its buffers (depth, rgba): each pixel takes
+ * the minimum of the three. A pixel reached for the first time is listed in touched (from
+ * *count on). Returns the pixels. */
+int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba,
+                               uint32_t* touched, int64_t* count);
+
+/* The same for the picture's last message: each of its pixels' colour goes straight into the
+ * picture (3 bytes a pixel; background where still empty) and its place in zbuf is emptied, so
+ * only the touched pixels it does not reach are left for the caller to resolve (those still
+ * holding a key). Returns the pixels. */
+int64_t span_composite_final(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba,
+                             const uint8_t background[3], uint8_t* picture);
 
 #endif

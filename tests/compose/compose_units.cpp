@@ -7,6 +7,8 @@
 
 #include "bbox.h"
 #include "compose.h"
+#include "direct_buffers.h"
+#include "span_image.h"
 #include "pixel_queue.h"
 #include "region_map.h"
 
@@ -250,7 +252,15 @@ static void test_schemes(void) {
 /* Another renderer's image into keys: the listed conversion (only the drawn pixels, into an
  * empty buffer) gives the full conversion's keys, lists exactly the drawn pixels in order, and
  * both name the first bad depth. Sizes around the 16-pixel blocks; sparse, dense and mixed images;
- * -0, 0 and depths next to 1.0. */
+ * -0, 0 and depths next to 1.0. After a bad depth the listed buffer is empty but where it listed.
+ * Direct send's pieces (direct_buffers.h) agree with them: the runs packed from the buffers are
+ * the bytes packed from the full keys, over any index range; the picture painted from the buffers
+ * is the full keys' picture; two more images composited into it, the first into the key image
+ * and the last straight into the picture, give the picture of the three images' minimum, and
+ * leave the key image empty. */
+static void check_direct_pieces(const float* depth, const uint8_t* rgba, const pixel_t* full, int64_t n,
+                                int64_t want_bad, int density);
+
 static void test_keys(void) {
   const int sizes[] = {1, 15, 16, 17, 33, 64 * 64 + 5};
   for (int si = 0; si < (int)(sizeof sizes / sizeof sizes[0]); si++) {
@@ -294,7 +304,14 @@ static void test_keys(void) {
                 "keys n %lld density %d: %lld keys differ, %lld listed of %lld drawn, %lld out of order",
                 (long long)n, density, (long long)mismatched, (long long)count, (long long)drawn,
                 (long long)misordered);
+        } else {
+          for (int64_t k = 0; k < count; k++) listed[active[k]] = PIXEL_EMPTY;
+          int64_t left = 0;
+          for (int64_t t = 0; t < n; t++) left += listed[t] != PIXEL_EMPTY;
+          CHECK(!left, "keys n %lld density %d: %lld keys left unlisted after the bad depth", (long long)n, density,
+                (long long)left);
         }
+        check_direct_pieces(depth, rgba, full, n, want_bad, density);
         free(depth);
         free(rgba);
         free(full);
@@ -303,6 +320,85 @@ static void test_keys(void) {
       }
     }
   }
+}
+
+/* The picture of keys: 3 bytes a pixel, background where empty. */
+static void picture_of(const pixel_t* keys, int64_t n, const uint8_t bg[3], uint8_t* out) {
+  for (int64_t t = 0; t < n; t++) pixel_to_rgb8(keys[t], bg, out + 3 * t);
+}
+
+static void check_direct_pieces(const float* depth, const uint8_t* rgba, const pixel_t* full, int64_t n,
+                                int64_t want_bad, int density) {
+  const uint8_t bg[3] = {7, 130, 255};
+  const int64_t cap = span_message_capacity(n);
+  unsigned char* a = (unsigned char*)malloc((size_t)cap);
+  unsigned char* b = (unsigned char*)malloc((size_t)cap);
+  SpanRun* runs = (SpanRun*)malloc(sizeof(SpanRun) * ((size_t)n / 2 + 2));
+  uint8_t* picture = (uint8_t*)malloc(3 * (size_t)n);
+  uint8_t* want = (uint8_t*)malloc(3 * (size_t)n);
+  /* the packing, over the whole range and over one that starts and ends inside blocks */
+  const int64_t ranges[2][2] = {{0, n}, {n / 3, n - n / 5}};
+  for (int g = 0; g < 2; g++) {
+    const int64_t lo = ranges[g][0], hi = ranges[g][1];
+    int64_t active = -1, bad = -1;
+    const int64_t got = span_pack_buffers(depth, rgba, lo, hi, a, runs, &active, &bad);
+    const int bad_inside = want_bad >= lo && want_bad < hi;
+    if (bad_inside) {
+      CHECK(got < 0 && bad == want_bad, "pack n %lld [%lld, %lld): %lld bytes, bad %lld, want bad %lld", (long long)n,
+            (long long)lo, (long long)hi, (long long)got, (long long)bad, (long long)want_bad);
+      continue;
+    }
+    if (want_bad >= 0) continue; /* full's keys stop at the bad depth */
+    int64_t active_keys = -1;
+    const int64_t want_bytes = span_pack(full, lo, hi, b, runs, &active_keys);
+    CHECK(got == want_bytes && active == active_keys && !memcmp(a, b, (size_t)got),
+          "pack n %lld density %d [%lld, %lld): %lld bytes (%lld pixels), from the keys %lld (%lld)", (long long)n,
+          density, (long long)lo, (long long)hi, (long long)got, (long long)active, (long long)want_bytes,
+          (long long)active_keys);
+  }
+  CHECK(direct_paint_picture(depth, rgba, n, bg, picture) == want_bad, "paint n %lld: bad not %lld", (long long)n,
+        (long long)want_bad);
+  if (want_bad < 0) {
+    picture_of(full, n, bg, want);
+    CHECK(!memcmp(picture, want, 3 * (size_t)n), "paint n %lld density %d: not the keys' picture", (long long)n,
+          density);
+    /* two other images: one through the key image, the last straight into the picture */
+    pixel_t* other[2];
+    pixel_t* zbuf = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)n);
+    pixel_t* ref = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)n);
+    uint32_t* touched = (uint32_t*)malloc(sizeof(uint32_t) * (size_t)n);
+    memcpy(ref, full, sizeof(pixel_t) * (size_t)n);
+    for (int k = 0; k < 2; k++) {
+      other[k] = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)n);
+      for (int64_t t = 0; t < n; t++) {
+        const uint32_t r = rng();
+        other[k][t] = r % 3 == 0 ? PIXEL_EMPTY : pixel_make((float)(r % 997) / 997.0f, rng());
+      }
+      compose_reference_add(ref, other[k], n);
+    }
+    for (int64_t t = 0; t < n; t++) zbuf[t] = PIXEL_EMPTY;
+    int64_t count = 0, active = 0;
+    span_pack(other[0], 0, n, a, runs, &active);
+    span_composite_buffers(zbuf, a, depth, rgba, touched, &count);
+    span_pack(other[1], 0, n, b, runs, &active);
+    span_composite_final(zbuf, b, depth, rgba, bg, picture);
+    direct_buffers_finish(zbuf, touched, count, picture);
+    picture_of(ref, n, bg, want);
+    int64_t left = 0;
+    for (int64_t t = 0; t < n; t++) left += zbuf[t] != PIXEL_EMPTY;
+    CHECK(!memcmp(picture, want, 3 * (size_t)n) && !left,
+          "direct n %lld density %d: not the three images' picture, or %lld keys left", (long long)n, density,
+          (long long)left);
+    for (int k = 0; k < 2; k++) free(other[k]);
+    free(zbuf);
+    free(ref);
+    free(touched);
+  }
+  free(a);
+  free(b);
+  free(runs);
+  free(picture);
+  free(want);
 }
 
 int main() {

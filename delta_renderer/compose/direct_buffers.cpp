@@ -1,0 +1,116 @@
+/* direct_buffers.cpp: direct send from the renderer's buffers (direct_buffers.h). Not a scheme of
+ * the paper: IceT's DIRECT strategy (K. Moreland et al., SC 2011), as compose_direct.cpp. */
+#include "direct_buffers.h"
+#include "compose_fatal.h"
+#include "compose_msg_types.h"
+#include "depth_keys.h"
+#include "span_image.h"
+#include "nx.h"
+
+#include <string.h>
+
+enum { RGB = 3 };
+
+PIXEL_SCREEN_LOOP int64_t direct_paint_picture(const float* depth, const uint8_t* rgba, int64_t pixels,
+                                               const uint8_t bg[3], uint8_t* picture) {
+  const uint32_t b = (uint32_t)bg[0] | (uint32_t)bg[1] << 8 | (uint32_t)bg[2] << 16;
+  uint8_t blank[RGB * KEY_BLOCK];
+  for (int i = 0; i < KEY_BLOCK; i++) memcpy(blank + RGB * i, bg, RGB);
+  uint32_t bad = 0;
+  int64_t t = 0;
+  for (; t + KEY_BLOCK <= pixels; t += KEY_BLOCK) {
+    uint8_t* out = picture + RGB * t;
+    if (!block_drawn(depth + t)) {
+      memcpy(out, blank, sizeof blank);
+      continue;
+    }
+    uint32_t v[KEY_BLOCK];
+    for (int j = 0; j < KEY_BLOCK; j++) {
+      uint32_t drawn, bad_here;
+      const uint32_t colour = (uint32_t)key_at(depth, rgba, t + j, &bad_here, &drawn);
+      const uint32_t m = 0u - drawn;
+      v[j] = (colour & m) | (b & ~m);
+      bad |= bad_here;
+    }
+    for (int q = 0; q < KEY_BLOCK; q += 4) {
+      const uint32_t w0 = (v[q] & 0xFFFFFFu) | v[q + 1] << 24, w1 = (v[q + 1] >> 8 & 0xFFFFu) | v[q + 2] << 16,
+                     w2 = (v[q + 2] >> 16 & 0xFFu) | v[q + 3] << 8;
+      memcpy(out + RGB * q, &w0, 4);
+      memcpy(out + RGB * q + 4, &w1, 4);
+      memcpy(out + RGB * q + 8, &w2, 4);
+    }
+  }
+  for (; t < pixels; t++) {
+    uint32_t drawn, bad_here;
+    key_at(depth, rgba, t, &bad_here, &drawn);
+    memcpy(picture + RGB * t, drawn ? rgba + 4 * t : bg, RGB);
+    bad |= bad_here;
+  }
+  if (bad)
+    for (int64_t k = 0; k < pixels; k++)
+      if (depth_bad(depth[k])) return k;
+  return -1;
+}
+
+int64_t direct_buffers_prepare(ComposeContext* ctx, const float* depth, const uint8_t* rgba,
+                               const uint8_t background[3], uint8_t* picture, int64_t* bytes) {
+  ComposeCounters* c = &ctx->counters;
+  compose_counters_clear(c);
+  c->pixels_scanned += ctx->screen_pixels;
+  *bytes = 0;
+  if (ctx->my_node == 0) return direct_paint_picture(depth, rgba, ctx->screen_pixels, background, picture);
+  int64_t active = 0, bad = -1;
+  *bytes = span_pack_buffers(depth, rgba, 0, ctx->screen_pixels, ctx->span_send, ctx->span_runs, &active, &bad);
+  if (*bytes < 0) return bad;
+  c->active_pixels = active;
+  c->bytes_packed += *bytes;
+  c->pixels_sent[0] += active;
+  return -1;
+}
+
+void direct_buffers_exchange(ComposeContext* ctx, int64_t bytes, pixel_t* zbuf, const float* depth,
+                             const uint8_t* rgba, const uint8_t background[3], uint8_t* picture, uint32_t* touched,
+                             int64_t* count) {
+  ComposeCounters* c = &ctx->counters;
+  if (ctx->my_node != 0) {
+    compose_charge(ctx); /* the packing, before the message leaves */
+    csend(MSG_DIRECT, ctx->span_send, (long)bytes, 0, 0);
+    c->messages_sent[0]++;
+    c->bytes_sent[0] += bytes;
+    return;
+  }
+  /* two receives posted, each message composited as it lands, whichever node it is from */
+  const int others = ctx->num_nodes - 1;
+  long rmid[2] = {-1, -1};
+  for (int k = 0; k < 2 && k < others; k++) rmid[k] = irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity);
+  for (int n = 1; n < ctx->num_nodes; n++) ctx->span_slot[n] = 1;
+  for (int m = 0; m < others; m++) {
+    const int k = m & 1;
+    msgwait(rmid[k]);
+    const long got = infocount(), from = infonode();
+    if (from < 1 || from >= ctx->num_nodes || ctx->span_slot[from] != 1)
+      compose_fatal(MSG_DIRECT, from, "no sub-image comes from that node, or it sent one already");
+    ctx->span_slot[from] = -1;
+    const int64_t pixels = span_check(ctx->span_recv[k], got, 0, ctx->screen_pixels, from, MSG_DIRECT);
+    if (m + 1 < others)
+      span_composite_buffers(zbuf, ctx->span_recv[k], depth, rgba, touched, count);
+    else /* the last: straight into the picture */
+      span_composite_final(zbuf, ctx->span_recv[k], depth, rgba, background, picture);
+    c->messages_received[0]++;
+    c->pixels_composed += pixels;
+    c->bytes_unpacked += got;
+    compose_charge(ctx); /* this node's composition of that message */
+    rmid[k] = m + 2 < others ? irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity) : -1;
+  }
+}
+
+void direct_buffers_finish(pixel_t* zbuf, const uint32_t* touched, int64_t count, uint8_t* picture) {
+  for (int64_t k = 0; k < count; k++) {
+    const uint32_t t = touched[k];
+    const pixel_t key = zbuf[t];
+    if (key == PIXEL_EMPTY) continue; /* the last message's: in the picture already */
+    const uint32_t colour = (uint32_t)key;
+    memcpy(picture + RGB * (size_t)t, &colour, RGB);
+    zbuf[t] = PIXEL_EMPTY;
+  }
+}

@@ -1,0 +1,41 @@
+/* direct_buffers.h: direct send (compose_direct.cpp, IceT's DIRECT) straight from a renderer's
+ * depth and RGBA buffers: the compositor library's way for `direct` (delta_compose.h), which
+ * makes no key image of any sub-image.
+ *
+ * A node other than 0 packs its drawn pixels as runs from its buffers (span_pack_buffers) and
+ * sends them to node 0 once. Node 0 paints its own image into the picture as it checks it,
+ * composites each message but the last against its own buffers into a key image that is empty
+ * outside the pixels the messages reach (span_composite_buffers), the last one straight into the
+ * picture (span_composite_final), then writes the colours of the pixels still held into the
+ * picture and empties them again. Every pixel is the minimum of the same keys as on the key
+ * images, so the picture is the same bits as every other scheme's. */
+#ifndef DELTA_DIRECT_BUFFERS_H
+#define DELTA_DIRECT_BUFFERS_H
+
+#include "compose.h"
+
+/* Local, the first step: the image checked and packed into ctx->span_send (not node 0; *bytes
+ * gets the message's length) or painted into picture (node 0: width * height * 3 bytes, the
+ * background where it drew nothing). Returns -1, or the first pixel whose depth is bad. */
+int64_t direct_buffers_prepare(ComposeContext* ctx, const float* depth, const uint8_t* rgba,
+                               const uint8_t background[3], uint8_t* picture, int64_t* bytes);
+
+/* Collective, once every node's image is known good: the message to node 0 (the others), or
+ * every other node's message composited (node 0): all but the last into zbuf, every pixel first
+ * reached listed in touched (room for width * height) from *count on; the last straight into
+ * the picture (span_composite_final). */
+void direct_buffers_exchange(ComposeContext* ctx, int64_t bytes, pixel_t* zbuf, const float* depth,
+                             const uint8_t* rgba, const uint8_t background[3], uint8_t* picture, uint32_t* touched,
+                             int64_t* count);
+
+/* Node 0's own image into the picture (width * height * 3 bytes): a block with nothing drawn is
+ * 16 background pixels, the others a colour or the background by a mask, four pixels to three
+ * words. Returns -1, or the first pixel whose depth is bad. */
+int64_t direct_paint_picture(const float* depth, const uint8_t* rgba, int64_t pixels, const uint8_t background[3],
+                             uint8_t* picture);
+
+/* Node 0, the last step: the colours of the touched pixels the last message did not reach into
+ * the picture, and zbuf empty again. */
+void direct_buffers_finish(pixel_t* zbuf, const uint32_t* touched, int64_t count, uint8_t* picture);
+
+#endif
