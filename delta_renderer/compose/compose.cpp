@@ -296,6 +296,7 @@ void compose_free(ComposeContext* ctx) {
   free(ctx->span_pieces);
   free(ctx->span_slot);
   free(ctx->span_runs);
+  free(ctx->direct_held);
   free(ctx->ring_boxes);
   for (int k = 0; k < 2; k++) pmb_free(&ctx->msg_recv[k]);
   sparse_buffer_free(ctx->queue_store, (size_t)ctx->queue_store_bytes);

@@ -186,6 +186,9 @@ struct ComposeContext {
   SpanPiece* span_pieces;       /* direct, radixk, swap23: one step's sends and receives (2 * num_nodes) */
   int32_t* span_slot;           /* direct, radixk, swap23: per node, its piece among the step's receives, or -1 */
   struct SpanRun* span_runs;    /* the same: the runs of the piece being packed (span_pack) */
+  struct SpanRun* direct_held;  /* direct from buffers, node 0: the runs of the messages composited
+                                   into the key image, grown as needed (direct_buffers.h) */
+  int64_t direct_held_count, direct_held_capacity;
   BBox* ring_boxes;             /* PPB: the current box of each portion of that pipeline */
   unsigned char* queue_store;   /* DPF: room for every active-pixel queue, sized once */
   int64_t queue_store_bytes;    /* its size (a sparse_buffer) */

@@ -22,7 +22,7 @@ struct DeltaCompositor {
    * other schemes have no list (NULL) and get every pixel as a key */
   uint32_t* active;
   int64_t active_count;
-  /* direct send: zbuf is empty but where other ranks' pixels land on rank 0, listed in active;
+  /* direct send: zbuf is empty but where other ranks' pixels land on rank 0 (direct_buffers.h);
    * own_picture is rank 0's picture when the caller passes none */
   int direct;
   uint8_t* own_picture;
@@ -70,7 +70,7 @@ DeltaCompositor* delta_compositor_create(int width, int height, const char* sche
   }
   const int64_t pixels = (int64_t)width * height;
   c->direct = opt.scheme == SCHEME_DIRECT;
-  const int sparse = compose_scheme_clears_written(opt.scheme) || c->direct;
+  const int sparse = compose_scheme_clears_written(opt.scheme);
   c->zbuf = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)pixels);
   if (sparse) c->active = (uint32_t*)malloc(sizeof(uint32_t) * (size_t)pixels);
   if (c->direct && me == 0) c->own_picture = (uint8_t*)malloc(3 * (size_t)pixels);
@@ -80,7 +80,7 @@ DeltaCompositor* delta_compositor_create(int width, int height, const char* sche
     delta_compositor_destroy(c);
     return NULL;
   }
-  if (c->active)
+  if (c->active || c->direct)
     for (int64_t t = 0; t < pixels; t++) c->zbuf[t] = PIXEL_EMPTY;
   return c;
 }
@@ -148,10 +148,9 @@ static int compose_direct_from_buffers(DeltaCompositor* c, const float* depth, c
   const int64_t bad = direct_buffers_prepare(&c->ctx, depth, rgba, background, out, &bytes);
   if (agree_images_good(c, bad, depth, err, errlen) != 0) return -1; /* zbuf untouched yet */
   double t1 = dclock();
-  int64_t touched = 0;
-  direct_buffers_exchange(&c->ctx, bytes, c->zbuf, depth, rgba, background, out, c->active, &touched);
+  direct_buffers_exchange(&c->ctx, bytes, c->zbuf, depth, rgba, background, out);
   double t2 = dclock();
-  if (me == 0) direct_buffers_finish(c->zbuf, c->active, touched, out);
+  if (me == 0) direct_buffers_finish(&c->ctx, c->zbuf, out);
   double t3 = dclock();
   if (times) report_times(times, t1 - t0, t2 - t1, t3 - t2, t3 - t0);
   return 0;

@@ -7,6 +7,7 @@
 #include "span_image.h"
 #include "nx.h"
 
+#include <stdlib.h>
 #include <string.h>
 
 enum { RGB = 3 };
@@ -68,10 +69,26 @@ int64_t direct_buffers_prepare(ComposeContext* ctx, const float* depth, const ui
   return -1;
 }
 
+/* The runs of a message composited into the key image, kept for direct_buffers_finish. */
+static void hold_runs(ComposeContext* ctx, const unsigned char* msg, long from) {
+  uint32_t spans;
+  const SpanRun* runs = span_runs_of(msg, &spans);
+  if (ctx->direct_held_count + spans > ctx->direct_held_capacity) {
+    int64_t cap = ctx->direct_held_capacity ? 2 * ctx->direct_held_capacity : 4096;
+    while (cap < ctx->direct_held_count + spans) cap *= 2;
+    SpanRun* grown = (SpanRun*)realloc(ctx->direct_held, sizeof(SpanRun) * (size_t)cap);
+    if (!grown) compose_fatal(MSG_DIRECT, from, "out of memory for %lld runs", (long long)cap);
+    ctx->direct_held = grown;
+    ctx->direct_held_capacity = cap;
+  }
+  memcpy(ctx->direct_held + ctx->direct_held_count, runs, sizeof(SpanRun) * spans);
+  ctx->direct_held_count += spans;
+}
+
 void direct_buffers_exchange(ComposeContext* ctx, int64_t bytes, pixel_t* zbuf, const float* depth,
-                             const uint8_t* rgba, const uint8_t background[3], uint8_t* picture, uint32_t* touched,
-                             int64_t* count) {
+                             const uint8_t* rgba, const uint8_t background[3], uint8_t* picture) {
   ComposeCounters* c = &ctx->counters;
+  ctx->direct_held_count = 0;
   if (ctx->my_node != 0) {
     compose_charge(ctx); /* the packing, before the message leaves */
     csend(MSG_DIRECT, ctx->span_send, (long)bytes, 0, 0);
@@ -91,11 +108,14 @@ void direct_buffers_exchange(ComposeContext* ctx, int64_t bytes, pixel_t* zbuf, 
     if (from < 1 || from >= ctx->num_nodes || ctx->span_slot[from] != 1)
       compose_fatal(MSG_DIRECT, from, "no sub-image comes from that node, or it sent one already");
     ctx->span_slot[from] = -1;
-    const int64_t pixels = span_check(ctx->span_recv[k], got, 0, ctx->screen_pixels, from, MSG_DIRECT);
-    if (m + 1 < others)
-      span_composite_buffers(zbuf, ctx->span_recv[k], depth, rgba, touched, count);
-    else /* the last: straight into the picture */
-      span_composite_final(zbuf, ctx->span_recv[k], depth, rgba, background, picture);
+    const unsigned char* msg = ctx->span_recv[k];
+    const int64_t pixels = span_check(msg, got, 0, ctx->screen_pixels, from, MSG_DIRECT);
+    if (m + 1 < others) {
+      span_composite_buffers(zbuf, msg, depth, rgba);
+      hold_runs(ctx, msg, from);
+    } else { /* the last: straight into the picture */
+      span_composite_final(zbuf, msg, depth, rgba, background, picture);
+    }
     c->messages_received[0]++;
     c->pixels_composed += pixels;
     c->bytes_unpacked += got;
@@ -104,13 +124,17 @@ void direct_buffers_exchange(ComposeContext* ctx, int64_t bytes, pixel_t* zbuf, 
   }
 }
 
-void direct_buffers_finish(pixel_t* zbuf, const uint32_t* touched, int64_t count, uint8_t* picture) {
-  for (int64_t k = 0; k < count; k++) {
-    const uint32_t t = touched[k];
-    const pixel_t key = zbuf[t];
-    if (key == PIXEL_EMPTY) continue; /* the last message's: in the picture already */
-    const uint32_t colour = (uint32_t)key;
-    memcpy(picture + RGB * (size_t)t, &colour, RGB);
-    zbuf[t] = PIXEL_EMPTY;
+void direct_buffers_finish(ComposeContext* ctx, pixel_t* zbuf, uint8_t* picture) {
+  /* a pixel of two held runs, or of the last message, is empty by the time it is seen again */
+  for (int64_t k = 0; k < ctx->direct_held_count; k++) {
+    const SpanRun r = ctx->direct_held[k];
+    for (uint32_t t = r.start; t < r.start + r.length; t++) {
+      const pixel_t key = zbuf[t];
+      if (key == PIXEL_EMPTY) continue;
+      const uint32_t colour = (uint32_t)key;
+      memcpy(picture + RGB * (size_t)t, &colour, RGB);
+      zbuf[t] = PIXEL_EMPTY;
+    }
   }
+  ctx->direct_held_count = 0;
 }

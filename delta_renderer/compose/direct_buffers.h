@@ -21,12 +21,10 @@ int64_t direct_buffers_prepare(ComposeContext* ctx, const float* depth, const ui
                                const uint8_t background[3], uint8_t* picture, int64_t* bytes);
 
 /* Collective, once every node's image is known good: the message to node 0 (the others), or
- * every other node's message composited (node 0): all but the last into zbuf, every pixel first
- * reached listed in touched (room for width * height) from *count on; the last straight into
- * the picture (span_composite_final). */
+ * every other node's message composited (node 0): all but the last into zbuf, their runs held
+ * in ctx (direct_held), the last straight into the picture (span_composite_final). */
 void direct_buffers_exchange(ComposeContext* ctx, int64_t bytes, pixel_t* zbuf, const float* depth,
-                             const uint8_t* rgba, const uint8_t background[3], uint8_t* picture, uint32_t* touched,
-                             int64_t* count);
+                             const uint8_t* rgba, const uint8_t background[3], uint8_t* picture);
 
 /* Node 0's own image into the picture (width * height * 3 bytes): a block with nothing drawn is
  * 16 background pixels, the others a colour or the background by a mask, four pixels to three
@@ -34,8 +32,8 @@ void direct_buffers_exchange(ComposeContext* ctx, int64_t bytes, pixel_t* zbuf, 
 int64_t direct_paint_picture(const float* depth, const uint8_t* rgba, int64_t pixels, const uint8_t background[3],
                              uint8_t* picture);
 
-/* Node 0, the last step: the colours of the touched pixels the last message did not reach into
- * the picture, and zbuf empty again. */
-void direct_buffers_finish(pixel_t* zbuf, const uint32_t* touched, int64_t count, uint8_t* picture);
+/* Node 0, the last step: the colours of the held runs' pixels that the last message did not
+ * reach into the picture, and zbuf empty again. */
+void direct_buffers_finish(ComposeContext* ctx, pixel_t* zbuf, uint8_t* picture);
 
 #endif

@@ -129,13 +129,11 @@ int64_t span_composite(pixel_t* zbuf, const unsigned char* msg) {
   return h.pixels;
 }
 
-int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba,
-                               uint32_t* touched, int64_t* count) {
+int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba) {
   SpanHeader h;
   memcpy(&h, msg, sizeof h);
   const unsigned char* keys = msg + sizeof h;
   const SpanRun* runs = (const SpanRun*)(keys + 8 * (size_t)h.pixels);
-  int64_t m = *count;
   for (uint32_t k = 0; k < h.spans; k++) {
     SpanRun r;
     memcpy(&r, runs + k, sizeof r);
@@ -145,14 +143,10 @@ int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const fl
       const pixel_t own = key_at(depth, rgba, t, &bad, &drawn);
       pixel_t key;
       memcpy(&key, keys + 8 * (size_t)i, 8);
-      const pixel_t old = zbuf[t], now = pixel_min(pixel_min(old, own), key);
-      zbuf[t] = now;
-      touched[m] = (uint32_t)t; /* listed once: when it first holds something */
-      m += (old == PIXEL_EMPTY) & (now != PIXEL_EMPTY);
+      zbuf[t] = pixel_min(pixel_min(zbuf[t], own), key);
     }
     keys += 8 * (size_t)r.length;
   }
-  *count = m;
   return h.pixels;
 }
 

@@ -13,6 +13,7 @@
 
 #include <stddef.h>
 #include <stdint.h>
+#include <string.h>
 
 #include "pixel.h"
 
@@ -55,15 +56,21 @@ int64_t span_composite(pixel_t* zbuf, const unsigned char* msg);
 
 /* Composites a checked message into zbuf, an image kept empty but where earlier messages of this
  * picture landed, with this node's own image still in its buffers (depth, rgba): each pixel takes
- * the minimum of the three. A pixel reached for the first time is listed in touched (from
- * *count on). Returns the pixels. */
-int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba,
-                               uint32_t* touched, int64_t* count);
+ * the minimum of the three. The message's runs say where it wrote. Returns the pixels. */
+int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba);
+
+/* The runs of a checked message, and how many. */
+static inline const SpanRun* span_runs_of(const unsigned char* msg, uint32_t* spans) {
+  SpanHeader h;
+  memcpy(&h, msg, sizeof h);
+  *spans = h.spans;
+  return (const SpanRun*)(msg + sizeof h + 8 * (size_t)h.pixels);
+}
 
 /* The same for the picture's last message: each of its pixels' colour goes straight into the
  * picture (3 bytes a pixel; background where still empty) and its place in zbuf is emptied, so
- * only the touched pixels it does not reach are left for the caller to resolve (those still
- * holding a key). Returns the pixels. */
+ * only the pixels of earlier messages it does not reach are left for the caller to resolve
+ * (those still holding a key). Returns the pixels. */
 int64_t span_composite_final(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba,
                              const uint8_t background[3], uint8_t* picture);
 

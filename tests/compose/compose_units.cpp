@@ -366,7 +366,6 @@ static void check_direct_pieces(const float* depth, const uint8_t* rgba, const p
     pixel_t* other[2];
     pixel_t* zbuf = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)n);
     pixel_t* ref = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)n);
-    uint32_t* touched = (uint32_t*)malloc(sizeof(uint32_t) * (size_t)n);
     memcpy(ref, full, sizeof(pixel_t) * (size_t)n);
     for (int k = 0; k < 2; k++) {
       other[k] = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)n);
@@ -377,12 +376,21 @@ static void check_direct_pieces(const float* depth, const uint8_t* rgba, const p
       compose_reference_add(ref, other[k], n);
     }
     for (int64_t t = 0; t < n; t++) zbuf[t] = PIXEL_EMPTY;
-    int64_t count = 0, active = 0;
+    /* as node 0 of direct send takes two messages (direct_buffers_exchange) */
+    ComposeContext ctx;
+    memset(&ctx, 0, sizeof ctx);
+    int64_t active = 0;
     span_pack(other[0], 0, n, a, runs, &active);
-    span_composite_buffers(zbuf, a, depth, rgba, touched, &count);
+    span_composite_buffers(zbuf, a, depth, rgba);
+    uint32_t spans;
+    const SpanRun* held = span_runs_of(a, &spans);
+    ctx.direct_held = (SpanRun*)malloc(sizeof(SpanRun) * (spans + 1));
+    memcpy(ctx.direct_held, held, sizeof(SpanRun) * spans);
+    ctx.direct_held_count = spans;
     span_pack(other[1], 0, n, b, runs, &active);
     span_composite_final(zbuf, b, depth, rgba, bg, picture);
-    direct_buffers_finish(zbuf, touched, count, picture);
+    direct_buffers_finish(&ctx, zbuf, picture);
+    free(ctx.direct_held);
     picture_of(ref, n, bg, want);
     int64_t left = 0;
     for (int64_t t = 0; t < n; t++) left += zbuf[t] != PIXEL_EMPTY;
@@ -392,7 +400,6 @@ static void check_direct_pieces(const float* depth, const uint8_t* rgba, const p
     for (int k = 0; k < 2; k++) free(other[k]);
     free(zbuf);
     free(ref);
-    free(touched);
   }
   free(a);
   free(b);
