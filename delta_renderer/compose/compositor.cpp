@@ -137,7 +137,9 @@ static void report_times(DeltaComposeTimes* times, double prepare, double compos
   times->total_s = m[3];
 }
 
-/* Direct send from the buffers (direct_buffers.h): rank 0 paints into the picture itself. */
+/* Direct send from the buffers (direct_buffers.h): rank 0 paints into the picture itself. The
+ * agreement on bad images comes after the exchange, not before: a sender whose image is bad
+ * sends a refusal instead, so no rank waits for the others before its message goes. */
 static int compose_direct_from_buffers(DeltaCompositor* c, const float* depth, const unsigned char* rgba,
                                        const unsigned char background[3], unsigned char* picture,
                                        DeltaComposeTimes* times, char* err, size_t errlen) {
@@ -146,14 +148,14 @@ static int compose_direct_from_buffers(DeltaCompositor* c, const float* depth, c
   double t0 = dclock();
   int64_t bytes = 0;
   const int64_t bad = direct_buffers_prepare(&c->ctx, depth, rgba, background, out, &bytes);
-  if (agree_images_good(c, bad, depth, err, errlen) != 0) return -1; /* zbuf untouched yet */
   double t1 = dclock();
-  direct_buffers_exchange(&c->ctx, bytes, c->zbuf, depth, rgba, background, out);
+  direct_buffers_exchange(&c->ctx, bytes, c->zbuf, depth, rgba, background, out, bad < 0);
   double t2 = dclock();
-  if (me == 0) direct_buffers_finish(&c->ctx, c->zbuf, out);
+  if (me == 0) direct_buffers_finish(&c->ctx, c->zbuf, out); /* zbuf empty again, whatever came */
+  const int failed = agree_images_good(c, bad, depth, err, errlen) != 0;
   double t3 = dclock();
   if (times) report_times(times, t1 - t0, t2 - t1, t3 - t2, t3 - t0);
-  return 0;
+  return failed ? -1 : 0;
 }
 
 int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsigned char* rgba,

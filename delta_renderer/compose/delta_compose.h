@@ -47,7 +47,8 @@ DeltaCompositor* delta_compositor_create(int width, int height, const char* sche
  * top row first, RGB) gets the composed image, background where no rank drew; other ranks may
  * pass NULL. times may be NULL. Returns 0, or -1 on every rank when any rank's image is bad (a
  * depth that is NaN or outside [0, 1]): that rank's err names the pixel, the others' say which
- * rank failed. */
+ * rank failed; the picture may then hold part of an image (direct send paints into it as it
+ * goes). */
 int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsigned char* rgba,
                              const unsigned char background[3], unsigned char* picture,
                              DeltaComposeTimes* times, char* err, size_t errlen);

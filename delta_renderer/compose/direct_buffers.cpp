@@ -62,7 +62,12 @@ int64_t direct_buffers_prepare(ComposeContext* ctx, const float* depth, const ui
   if (ctx->my_node == 0) return direct_paint_picture(depth, rgba, ctx->screen_pixels, background, picture);
   int64_t active = 0, bad = -1;
   *bytes = span_pack_buffers(depth, rgba, 0, ctx->screen_pixels, ctx->span_send, ctx->span_runs, &active, &bad);
-  if (*bytes < 0) return bad;
+  if (*bytes < 0) { /* node 0 still expects one message: a header that says so */
+    const SpanHeader refused = {DIRECT_REFUSED, 0};
+    memcpy(ctx->span_send, &refused, sizeof refused);
+    *bytes = (int64_t)sizeof refused;
+    return bad;
+  }
   c->active_pixels = active;
   c->bytes_packed += *bytes;
   c->pixels_sent[0] += active;
@@ -86,7 +91,7 @@ static void hold_runs(ComposeContext* ctx, const unsigned char* msg, long from) 
 }
 
 void direct_buffers_exchange(ComposeContext* ctx, int64_t bytes, pixel_t* zbuf, const float* depth,
-                             const uint8_t* rgba, const uint8_t background[3], uint8_t* picture) {
+                             const uint8_t* rgba, const uint8_t background[3], uint8_t* picture, int own_good) {
   ComposeCounters* c = &ctx->counters;
   ctx->direct_held_count = 0;
   if (ctx->my_node != 0) {
@@ -109,15 +114,21 @@ void direct_buffers_exchange(ComposeContext* ctx, int64_t bytes, pixel_t* zbuf, 
       compose_fatal(MSG_DIRECT, from, "no sub-image comes from that node, or it sent one already");
     ctx->span_slot[from] = -1;
     const unsigned char* msg = ctx->span_recv[k];
-    const int64_t pixels = span_check(msg, got, 0, ctx->screen_pixels, from, MSG_DIRECT);
-    if (m + 1 < others) {
+    SpanHeader h;
+    memcpy(&h, msg, got >= (long)sizeof h ? sizeof h : 0);
+    if (got == (long)sizeof h && h.spans == DIRECT_REFUSED && h.pixels == 0) {
+      /* that node's image is bad: the agreement after the exchange says so everywhere */
+    } else if (own_good) {
+      const int64_t pixels = span_check(msg, got, 0, ctx->screen_pixels, from, MSG_DIRECT);
+      c->pixels_composed += pixels;
+      if (m + 1 < others) {
       span_composite_buffers(zbuf, msg, depth, rgba);
       hold_runs(ctx, msg, from);
-    } else { /* the last: straight into the picture */
-      span_composite_final(zbuf, msg, depth, rgba, background, picture);
+      } else { /* the last: straight into the picture */
+        span_composite_final(zbuf, msg, depth, rgba, background, picture);
+      }
     }
     c->messages_received[0]++;
-    c->pixels_composed += pixels;
     c->bytes_unpacked += got;
     compose_charge(ctx); /* this node's composition of that message */
     rmid[k] = m + 2 < others ? irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity) : -1;

@@ -14,17 +14,23 @@
 
 #include "compose.h"
 
+/* SpanHeader.spans of the message a node whose image is bad sends instead of its image. */
+#define DIRECT_REFUSED 0xFFFFFFFFu
+
 /* Local, the first step: the image checked and packed into ctx->span_send (not node 0; *bytes
- * gets the message's length) or painted into picture (node 0: width * height * 3 bytes, the
- * background where it drew nothing). Returns -1, or the first pixel whose depth is bad. */
+ * gets the message's length; a bad image packs a header of DIRECT_REFUSED instead) or painted
+ * into picture (node 0: width * height * 3 bytes, the background where it drew nothing).
+ * Returns -1, or the first pixel whose depth is bad. */
 int64_t direct_buffers_prepare(ComposeContext* ctx, const float* depth, const uint8_t* rgba,
                                const uint8_t background[3], uint8_t* picture, int64_t* bytes);
 
-/* Collective, once every node's image is known good: the message to node 0 (the others), or
- * every other node's message composited (node 0): all but the last into zbuf, their runs held
- * in ctx (direct_held), the last straight into the picture (span_composite_final). */
+/* Collective, right after the first step (no agreement between: a bad image is known at the end,
+ * compose.h's callers agree then): the message to node 0 (the others), or every other node's
+ * message taken (node 0), and, if its own image was good, composited: all but the last into
+ * zbuf, their runs held in ctx (direct_held), the last straight into the picture
+ * (span_composite_final). A refused image is taken and skipped. */
 void direct_buffers_exchange(ComposeContext* ctx, int64_t bytes, pixel_t* zbuf, const float* depth,
-                             const uint8_t* rgba, const uint8_t background[3], uint8_t* picture);
+                             const uint8_t* rgba, const uint8_t background[3], uint8_t* picture, int own_good);
 
 /* Node 0's own image into the picture (width * height * 3 bytes): a block with nothing drawn is
  * 16 background pixels, the others a colour or the background by a mask, four pixels to three

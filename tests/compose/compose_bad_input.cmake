@@ -47,6 +47,10 @@ case(nan_depth 3 ${OUT}/nan "rank 1: the depth at row 1, column 6 is nan.*|rank 
 copy_good(big)
 execute_process(COMMAND python3 -c "import struct,sys; f=open(sys.argv[1],'r+b'); f.seek(4*5); f.write(struct.pack('<f', 2.5))" ${OUT}/big/rank-000.zc)
 case(depth_above_one 3 ${OUT}/big "rank 0: the depth at row 0, column 5 is 2.5" 1)
+# the same through direct send, whose agreement comes after the exchange: a sender's bad image
+# (rank 1) and the display rank's own (rank 0)
+case(nan_depth_direct 3 ${OUT}/nan "rank 1: the depth at row 1, column 6 is nan.*|rank 1's image is bad" 1 --scheme direct)
+case(depth_above_one_direct 3 ${OUT}/big "rank 0: the depth at row 0, column 5 is 2.5" 1 --scheme direct)
 # a FIFO in place of a rank file: refused, never opened (it would block)
 copy_good(fifo)
 file(REMOVE ${OUT}/fifo/rank-001.zc)
