@@ -2,6 +2,7 @@
  * bounded buffers every scheme uses, the per-frame entry point and the serial reference. */
 #include "compose.h"
 #include "depth_keys.h"
+#include "direct_buffers.h"
 #include "span_image.h"
 #include "sparse_buffer.h"
 #include "nx.h"
@@ -272,7 +273,9 @@ int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, 
   if (!failed && (s == SCHEME_DPFS || s == SCHEME_DPFSL)) failed = init_dpfs_buffers(ctx) != 0;
   /* direct's pieces are the whole screen; radix-k's and 2-3 swap's at most half (every step
    * splits among at least two) */
-  if (!failed && s == SCHEME_DIRECT) failed = init_span_steps(ctx, ctx->screen_pixels) != 0;
+  /* direct from buffers packs its bands one after another into one buffer: a header and a run
+   * more per band (direct_buffers.h) */
+  if (!failed && s == SCHEME_DIRECT) failed = init_span_steps(ctx, ctx->screen_pixels + 2 * DIRECT_MAX_PIECES) != 0;
   if (!failed && (s == SCHEME_RADIXK || s == SCHEME_SWAP23)) failed = init_span_steps(ctx, ctx->screen_pixels / 2 + 1) != 0;
   if (!failed && opt->audit) {
     ctx->audit_stamp = (uint32_t*)calloc((size_t)ctx->screen_pixels, sizeof(uint32_t));

@@ -144,17 +144,20 @@ static int compose_direct_from_buffers(DeltaCompositor* c, const float* depth, c
                                        const unsigned char background[3], unsigned char* picture,
                                        DeltaComposeTimes* times, char* err, size_t errlen) {
   const int me = c->ctx.my_node;
-  uint8_t* out = me == 0 ? (picture ? picture : c->own_picture) : NULL;
   double t0 = dclock();
-  int64_t bytes = 0;
-  const int64_t bad = direct_buffers_prepare(&c->ctx, depth, rgba, background, out, &bytes);
-  double t1 = dclock();
-  direct_buffers_exchange(&c->ctx, bytes, c->zbuf, depth, rgba, background, out, bad < 0);
+  int64_t bad;
+  if (me == 0) {
+    uint8_t* out = picture ? picture : c->own_picture;
+    bad = direct_buffers_receive(&c->ctx, c->zbuf, depth, rgba, background, out);
+    direct_buffers_finish(&c->ctx, c->zbuf, out); /* zbuf empty again, whatever came */
+  } else {
+    bad = direct_buffers_send(&c->ctx, depth, rgba);
+  }
   double t2 = dclock();
-  if (me == 0) direct_buffers_finish(&c->ctx, c->zbuf, out); /* zbuf empty again, whatever came */
   const int failed = agree_images_good(c, bad, depth, err, errlen) != 0;
   double t3 = dclock();
-  if (times) report_times(times, t1 - t0, t2 - t1, t3 - t2, t3 - t0);
+  /* packing, painting and compositing overlap: all of it is compose; the agreement is collect's */
+  if (times) report_times(times, 0.0, t2 - t0, t3 - t2, t3 - t0);
   return failed ? -1 : 0;
 }
 

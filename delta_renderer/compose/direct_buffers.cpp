@@ -53,25 +53,43 @@ PIXEL_SCREEN_LOOP int64_t direct_paint_picture(const float* depth, const uint8_t
   return -1;
 }
 
-int64_t direct_buffers_prepare(ComposeContext* ctx, const float* depth, const uint8_t* rgba,
-                               const uint8_t background[3], uint8_t* picture, int64_t* bytes) {
+int direct_pieces(int num_nodes) { return num_nodes <= 8 ? DIRECT_MAX_PIECES : 1; }
+
+/* Band `piece` of `pieces`, whole rows: [*begin, *end) of the screen's pixel indices. */
+static void piece_range(const ComposeContext* ctx, int piece, int pieces, int64_t* begin, int64_t* end) {
+  const int64_t h = ctx->opt.height, w = ctx->opt.width;
+  *begin = h * piece / pieces * w;
+  *end = h * (piece + 1) / pieces * w;
+}
+
+int64_t direct_buffers_send(ComposeContext* ctx, const float* depth, const uint8_t* rgba) {
   ComposeCounters* c = &ctx->counters;
   compose_counters_clear(c);
-  c->pixels_scanned += ctx->screen_pixels;
-  *bytes = 0;
-  if (ctx->my_node == 0) return direct_paint_picture(depth, rgba, ctx->screen_pixels, background, picture);
-  int64_t active = 0, bad = -1;
-  *bytes = span_pack_buffers(depth, rgba, 0, ctx->screen_pixels, ctx->span_send, ctx->span_runs, &active, &bad);
-  if (*bytes < 0) { /* node 0 still expects one message: a header that says so */
-    const SpanHeader refused = {DIRECT_REFUSED, 0};
-    memcpy(ctx->span_send, &refused, sizeof refused);
-    *bytes = (int64_t)sizeof refused;
-    return bad;
+  const int pieces = direct_pieces(ctx->num_nodes);
+  long mids[DIRECT_MAX_PIECES];
+  int64_t at = 0, bad = -1;
+  for (int p = 0; p < pieces; p++) {
+    int64_t begin, end, active = 0, bytes = -1;
+    piece_range(ctx, p, pieces, &begin, &end);
+    unsigned char* msg = ctx->span_send + at;
+    if (bad < 0) bytes = span_pack_buffers(depth, rgba, begin, end, msg, ctx->span_runs, &active, &bad);
+    if (bytes < 0) { /* this band and the rest: node 0 still expects them, as headers that say so */
+      const SpanHeader refused = {DIRECT_REFUSED, 0};
+      memcpy(msg, &refused, sizeof refused);
+      bytes = (int64_t)sizeof refused;
+    }
+    c->pixels_scanned += end - begin;
+    c->active_pixels += active;
+    c->bytes_packed += bytes;
+    c->pixels_sent[0] += active;
+    compose_charge(ctx); /* the packing, before the message leaves */
+    mids[p] = isend(MSG_DIRECT, msg, (long)bytes, 0, 0);
+    c->messages_sent[0]++;
+    c->bytes_sent[0] += bytes;
+    at += bytes;
   }
-  c->active_pixels = active;
-  c->bytes_packed += *bytes;
-  c->pixels_sent[0] += active;
-  return -1;
+  for (int p = 0; p < pieces; p++) msgwait(mids[p]);
+  return bad;
 }
 
 /* The runs of a message composited into the key image, kept for direct_buffers_finish. */
@@ -90,49 +108,76 @@ static void hold_runs(ComposeContext* ctx, const unsigned char* msg, long from) 
   ctx->direct_held_count += spans;
 }
 
-void direct_buffers_exchange(ComposeContext* ctx, int64_t bytes, pixel_t* zbuf, const float* depth,
-                             const uint8_t* rgba, const uint8_t background[3], uint8_t* picture, int own_good) {
+/* Node 0's own band p into the picture; -1, or its first bad pixel. */
+static int64_t paint_band(const ComposeContext* ctx, int p, int pieces, const float* depth, const uint8_t* rgba,
+                          const uint8_t background[3], uint8_t* picture) {
+  int64_t begin, end;
+  piece_range(ctx, p, pieces, &begin, &end);
+  const int64_t bad = direct_paint_picture(depth + begin, rgba + 4 * begin, end - begin, background, picture + 3 * begin);
+  return bad < 0 ? -1 : begin + bad;
+}
+
+int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* depth, const uint8_t* rgba,
+                               const uint8_t background[3], uint8_t* picture) {
   ComposeCounters* c = &ctx->counters;
+  compose_counters_clear(c);
   ctx->direct_held_count = 0;
-  if (ctx->my_node != 0) {
-    compose_charge(ctx); /* the packing, before the message leaves */
-    csend(MSG_DIRECT, ctx->span_send, (long)bytes, 0, 0);
-    c->messages_sent[0]++;
-    c->bytes_sent[0] += bytes;
-    return;
-  }
-  /* two receives posted, each message composited as it lands, whichever node it is from */
-  const int others = ctx->num_nodes - 1;
+  /* Two receives posted, each message composited as it lands, whichever node it is from; a
+   * node's bands come in order (NX keeps one sender's messages of a type in order), and the last
+   * message of a band goes straight into the picture. This node's own bands are painted while
+   * nothing has come, and a band before anything is composited into it. */
+  const int others = ctx->num_nodes - 1, pieces = direct_pieces(ctx->num_nodes), total = others * pieces;
+  int band_left[DIRECT_MAX_PIECES], painted = 0;
+  int64_t bad = -1;
+  for (int p = 0; p < pieces; p++) band_left[p] = others;
+  for (int n = 1; n < ctx->num_nodes; n++) ctx->span_slot[n] = 0; /* the band expected next */
   long rmid[2] = {-1, -1};
-  for (int k = 0; k < 2 && k < others; k++) rmid[k] = irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity);
-  for (int n = 1; n < ctx->num_nodes; n++) ctx->span_slot[n] = 1;
-  for (int m = 0; m < others; m++) {
+  for (int k = 0; k < 2 && k < total; k++) rmid[k] = irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity);
+  for (int m = 0; m < total; m++) {
     const int k = m & 1;
-    msgwait(rmid[k]);
+    int arrived = 0; /* msgdone's 1 completes (and releases) the receive, as msgwait does */
+    while (painted < pieces && !(arrived = (int)msgdone(rmid[k]))) {
+      const int64_t b = paint_band(ctx, painted++, pieces, depth, rgba, background, picture);
+      if (bad < 0) bad = b;
+    }
+    if (!arrived) msgwait(rmid[k]);
     const long got = infocount(), from = infonode();
-    if (from < 1 || from >= ctx->num_nodes || ctx->span_slot[from] != 1)
-      compose_fatal(MSG_DIRECT, from, "no sub-image comes from that node, or it sent one already");
-    ctx->span_slot[from] = -1;
+    if (from < 1 || from >= ctx->num_nodes || ctx->span_slot[from] >= pieces)
+      compose_fatal(MSG_DIRECT, from, "no more of a sub-image comes from that node");
+    const int p = ctx->span_slot[from]++;
+    while (painted <= p) {
+      const int64_t b = paint_band(ctx, painted++, pieces, depth, rgba, background, picture);
+      if (bad < 0) bad = b;
+    }
+    int64_t begin, end;
+    piece_range(ctx, p, pieces, &begin, &end);
+    const int last = --band_left[p] == 0;
     const unsigned char* msg = ctx->span_recv[k];
     SpanHeader h;
     memcpy(&h, msg, got >= (long)sizeof h ? sizeof h : 0);
     if (got == (long)sizeof h && h.spans == DIRECT_REFUSED && h.pixels == 0) {
       /* that node's image is bad: the agreement after the exchange says so everywhere */
-    } else if (own_good) {
-      const int64_t pixels = span_check(msg, got, 0, ctx->screen_pixels, from, MSG_DIRECT);
-      c->pixels_composed += pixels;
-      if (m + 1 < others) {
-      span_composite_buffers(zbuf, msg, depth, rgba);
-      hold_runs(ctx, msg, from);
-      } else { /* the last: straight into the picture */
+    } else {
+      c->pixels_composed += span_check(msg, got, begin, end, from, MSG_DIRECT);
+      if (last) {
         span_composite_final(zbuf, msg, depth, rgba, background, picture);
+      } else {
+        span_composite_buffers(zbuf, msg, depth, rgba);
+        hold_runs(ctx, msg, from);
       }
     }
     c->messages_received[0]++;
     c->bytes_unpacked += got;
     compose_charge(ctx); /* this node's composition of that message */
-    rmid[k] = m + 2 < others ? irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity) : -1;
+    rmid[k] = m + 2 < total ? irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity) : -1;
   }
+  while (painted < pieces) { /* alone, or nothing came into the last bands */
+    const int64_t b = paint_band(ctx, painted++, pieces, depth, rgba, background, picture);
+    if (bad < 0) bad = b;
+  }
+  for (int n = 1; n < ctx->num_nodes; n++) ctx->span_slot[n] = -1;
+  c->pixels_scanned += ctx->screen_pixels;
+  return bad;
 }
 
 void direct_buffers_finish(ComposeContext* ctx, pixel_t* zbuf, uint8_t* picture) {

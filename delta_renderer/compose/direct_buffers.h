@@ -3,10 +3,11 @@
  * makes no key image of any sub-image.
  *
  * A node other than 0 packs its drawn pixels as runs from its buffers (span_pack_buffers) and
- * sends them to node 0 once. Node 0 paints its own image into the picture as it checks it,
- * composites each message but the last against its own buffers into a key image that is empty
- * outside the pixels the messages reach (span_composite_buffers), the last one straight into the
- * picture (span_composite_final), then writes the colours of the pixels still held into the
+ * sends them to node 0, a few bands of rows one after the other. Node 0 paints its own image into
+ * the picture as it checks it, band by band while nothing has come,
+ * composites each band's messages but the last against its own buffers into a key image that is
+ * empty outside the pixels the messages reach (span_composite_buffers), the last one straight
+ * into the picture (span_composite_final), then writes the colours of the pixels still held into the
  * picture and empties them again. Every pixel is the minimum of the same keys as on the key
  * images, so the picture is the same bits as every other scheme's. */
 #ifndef DELTA_DIRECT_BUFFERS_H
@@ -14,23 +15,30 @@
 
 #include "compose.h"
 
-/* SpanHeader.spans of the message a node whose image is bad sends instead of its image. */
+/* SpanHeader.spans of the message a node whose image is bad sends instead of a piece of it. */
 #define DIRECT_REFUSED 0xFFFFFFFFu
 
-/* Local, the first step: the image checked and packed into ctx->span_send (not node 0; *bytes
- * gets the message's length; a bad image packs a header of DIRECT_REFUSED instead) or painted
- * into picture (node 0: width * height * 3 bytes, the background where it drew nothing).
- * Returns -1, or the first pixel whose depth is bad. */
-int64_t direct_buffers_prepare(ComposeContext* ctx, const float* depth, const uint8_t* rgba,
-                               const uint8_t background[3], uint8_t* picture, int64_t* bytes);
+/* A sender's image goes as bands of whole rows, each packed and sent before the next is packed,
+ * so node 0 composites one while the sender packs the next. Node 0 takes pieces * (N - 1)
+ * messages, so bands pay only for few nodes: DIRECT_MAX_PIECES up to 8 nodes, then 1 (2 and 4
+ * bands measured alike at 2 ranks, docs/COMPOSITION.md). */
+enum { DIRECT_MAX_PIECES = 2 };
+int direct_pieces(int num_nodes);
 
-/* Collective, right after the first step (no agreement between: a bad image is known at the end,
- * compose.h's callers agree then): the message to node 0 (the others), or every other node's
- * message taken (node 0), and, if its own image was good, composited: all but the last into
- * zbuf, their runs held in ctx (direct_held), the last straight into the picture
- * (span_composite_final). A refused image is taken and skipped. */
-void direct_buffers_exchange(ComposeContext* ctx, int64_t bytes, pixel_t* zbuf, const float* depth,
-                             const uint8_t* rgba, const uint8_t background[3], uint8_t* picture, int own_good);
+/* Not node 0: the image checked and sent to node 0 as its bands' runs (the refusal header for
+ * every band from the first with a bad depth on). No agreement comes before: a bad image is
+ * known at the end, where the caller agrees. Returns -1, or the first pixel whose depth is
+ * bad. */
+int64_t direct_buffers_send(ComposeContext* ctx, const float* depth, const uint8_t* rgba);
+
+/* Node 0, while the others send: its own image painted into the picture band by band
+ * (direct_paint_picture) while no message waits, and every band of every other node taken and
+ * composited, each into a band painted already: a band's last message straight into the picture
+ * (span_composite_final), the others into zbuf, their runs held in ctx (direct_held). A refused
+ * band is taken and skipped. Returns -1, or the first pixel of its own whose depth is bad (the
+ * picture is then unusable; zbuf is left empty all the same, by direct_buffers_finish). */
+int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* depth, const uint8_t* rgba,
+                               const uint8_t background[3], uint8_t* picture);
 
 /* Node 0's own image into the picture (width * height * 3 bytes): a block with nothing drawn is
  * 16 background pixels, the others a colour or the background by a mask, four pixels to three

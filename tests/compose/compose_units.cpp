@@ -376,7 +376,7 @@ static void check_direct_pieces(const float* depth, const uint8_t* rgba, const p
       compose_reference_add(ref, other[k], n);
     }
     for (int64_t t = 0; t < n; t++) zbuf[t] = PIXEL_EMPTY;
-    /* as node 0 of direct send takes two messages (direct_buffers_exchange) */
+    /* as node 0 of direct send takes two messages of a band (direct_buffers_receive) */
     ComposeContext ctx;
     memset(&ctx, 0, sizeof ctx);
     int64_t active = 0;
