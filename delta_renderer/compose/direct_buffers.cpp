@@ -33,13 +33,7 @@ PIXEL_SCREEN_LOOP int64_t direct_paint_picture(const float* depth, const uint8_t
       v[j] = (colour & m) | (b & ~m);
       bad |= bad_here;
     }
-    for (int q = 0; q < KEY_BLOCK; q += 4) {
-      const uint32_t w0 = (v[q] & 0xFFFFFFu) | v[q + 1] << 24, w1 = (v[q + 1] >> 8 & 0xFFFFu) | v[q + 2] << 16,
-                     w2 = (v[q + 2] >> 16 & 0xFFu) | v[q + 3] << 8;
-      memcpy(out + RGB * q, &w0, 4);
-      memcpy(out + RGB * q + 4, &w1, 4);
-      memcpy(out + RGB * q + 8, &w2, 4);
-    }
+    for (int q = 0; q < KEY_BLOCK; q += 4) rgb8_store4(v + q, out + RGB * q);
   }
   for (; t < pixels; t++) {
     uint32_t drawn, bad_here;

@@ -46,18 +46,24 @@ void gather_free(GatherContext* g) {
   memset(g, 0, sizeof *g);
 }
 
-/* n keys as 3-byte colours (pixel_to_rgb8 of each): four pixels to three 32-bit stores, so the
- * loop vectorises where the processor allows (a clone per instruction set, chosen at load). */
+/* n keys as 3-byte colours (pixel_to_rgb8 of each), 16 at a time: 16 empty keys (one AND) are
+ * 48 bytes of background, the others a colour or the background by a select that vectorises
+ * (a clone per instruction set, chosen at load). */
 PIXEL_SCREEN_LOOP static void resolve_rgb8(const pixel_t* keys, int64_t n, const uint8_t bg[3], uint8_t* out) {
   const uint32_t b = (uint32_t)bg[0] | (uint32_t)bg[1] << 8 | (uint32_t)bg[2] << 16;
+  uint8_t blank[RGB_BYTES * 16];
+  for (int j = 0; j < 16; j++) memcpy(blank + RGB_BYTES * j, bg, RGB_BYTES);
   int64_t i = 0;
-  for (; i + 4 <= n; i += 4) {
-    uint32_t v[4];
-    for (int j = 0; j < 4; j++) v[j] = (keys[i + j] == PIXEL_EMPTY ? b : (uint32_t)keys[i + j]) & 0xFFFFFFu;
-    const uint32_t w0 = v[0] | v[1] << 24, w1 = v[1] >> 8 | v[2] << 16, w2 = v[2] >> 16 | v[3] << 8;
-    memcpy(out + RGB_BYTES * i, &w0, 4);
-    memcpy(out + RGB_BYTES * i + 4, &w1, 4);
-    memcpy(out + RGB_BYTES * i + 8, &w2, 4);
+  for (; i + 16 <= n; i += 16) {
+    pixel_t all = PIXEL_EMPTY;
+    for (int j = 0; j < 16; j++) all &= keys[i + j];
+    if (all == PIXEL_EMPTY) {
+      memcpy(out + RGB_BYTES * i, blank, sizeof blank);
+      continue;
+    }
+    uint32_t v[16];
+    for (int j = 0; j < 16; j++) v[j] = keys[i + j] == PIXEL_EMPTY ? b : (uint32_t)keys[i + j];
+    for (int q = 0; q < 16; q += 4) rgb8_store4(v + q, out + RGB_BYTES * (i + q));
   }
   for (; i < n; i++) pixel_to_rgb8(keys[i], bg, out + RGB_BYTES * i);
 }

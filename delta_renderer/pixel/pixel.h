@@ -50,6 +50,16 @@ static inline uint32_t pixel_rgba(pixel_t p) { return (uint32_t)p; }
 
 static inline pixel_t pixel_min(pixel_t a, pixel_t b) { return a < b ? a : b; }
 
+/* Four packed colours' low three bytes (R, G, B) as 12 bytes of a picture: three 32-bit stores,
+ * so loops over many pixels vectorise. */
+static inline void rgb8_store4(const uint32_t colour[4], uint8_t* out) {
+  const uint32_t w0 = (colour[0] & 0xFFFFFFu) | colour[1] << 24, w1 = (colour[1] >> 8 & 0xFFFFu) | colour[2] << 16,
+                 w2 = (colour[2] >> 16 & 0xFFu) | colour[3] << 8;
+  memcpy(out, &w0, 4);
+  memcpy(out + 4, &w1, 4);
+  memcpy(out + 8, &w2, 4);
+}
+
 /* The pixel's 24-bit colour as the picture shows it: background (3 bytes) where empty. */
 static inline void pixel_to_rgb8(pixel_t p, const uint8_t background[3], uint8_t* out) {
   if (p == PIXEL_EMPTY) {
