@@ -181,30 +181,35 @@ static void dpf_queue_runs(ComposeContext* ctx, const pixel_t* zbuf, const Pixel
 }
 
 /* Appends each listed active pixel to its owner's queue: phase 1's for another mesh row, phase
- * 2's for another node of this row, none for this node's own. */
+ * 2's for another node of this row, none for this node's own. The list is in index order and the
+ * regions are runs, so the pixels go a run of one owner at a time. */
 static void dpf_queue_listed(ComposeContext* ctx, const pixel_t* zbuf, const uint32_t* active, int64_t count) {
   const uint32_t stamp = ctx->audit_epoch;
   const int me = ctx->my_node, my_row = ctx->my_row;
   const int32_t* owner = ctx->map.owner;
   const uint32_t screen = (uint32_t)ctx->screen_pixels;
   int64_t packed = 0;
-  for (int64_t k = 0; k < count; k++) {
+  for (int64_t k = 0; k < count;) {
     const uint32_t t = active[k];
     if (t >= screen) compose_fatal(-1, -1, "active pixel %u is off the %u-pixel screen", t, screen);
-    if (k + 16 < count) __builtin_prefetch(owner + active[k + 16]); /* the map is cold after rendering */
     const int o = owner[t];
-    if (o == me) continue;
-    const int row = ctx->node_row[o];
-    if (row != my_row) {
-      if (ctx->audit_stamp) { /* phase 2's queues are audited when they go */
-        if (ctx->audit_stamp[t] == stamp) ctx->counters.duplicate_pixels[0]++;
-        ctx->audit_stamp[t] = stamp;
-      }
-      pixel_queue_append(&ctx->queue_phase1[row], t, zbuf[t]);
-    } else {
-      pixel_queue_append(&ctx->queue_phase2[ctx->node_col[o]], t, zbuf[t]);
+    int64_t j = k + 1;
+    for (; j < count && active[j] < screen; j++) {
+      if (j + 16 < count) __builtin_prefetch(owner + active[j + 16]); /* the map is cold after rendering */
+      if (owner[active[j]] != o) break;
     }
-    packed++;
+    if (o != me) {
+      const int row = ctx->node_row[o];
+      PixelQueue* q = row != my_row ? &ctx->queue_phase1[row] : &ctx->queue_phase2[ctx->node_col[o]];
+      if (row != my_row && ctx->audit_stamp) /* phase 2's queues are audited when they go */
+        for (int64_t i = k; i < j; i++) {
+          if (ctx->audit_stamp[active[i]] == stamp) ctx->counters.duplicate_pixels[0]++;
+          ctx->audit_stamp[active[i]] = stamp;
+        }
+      pixel_queue_append_listed(q, active + k, j - k, zbuf);
+      packed += j - k;
+    }
+    k = j;
   }
   ctx->counters.pixels_queued += count;
   ctx->counters.bytes_packed += packed * (int64_t)pixel_wire_bytes(ctx->opt.pixel_layout);

@@ -168,6 +168,26 @@ static inline void pixel_queue_append(PixelQueue* q, uint32_t pos, pixel_t key) 
   q->used += q->pixel_bytes;
   h->count++;
 }
+/* Appends n pixels at once: positions pos[0, n), their keys read from zbuf; a message's worth
+ * per loop, so the float32 layout is a tight loop of two stores a pixel. */
+static inline void pixel_queue_append_listed(PixelQueue* q, const uint32_t* pos, int64_t n, const pixel_t* zbuf) {
+  while (n > 0) {
+    PixelMsgHeader* h = q->chunk_start >= 0 ? pixel_queue_header(q, q->chunk_start) : 0;
+    if (!h || h->count == (uint32_t)q->chunk_max) h = pixel_queue_open_message(q);
+    int64_t m = (int64_t)q->chunk_max - h->count;
+    if (m > n) m = n;
+    unsigned char* dst = q->bytes + q->used;
+    if (q->layout == PIXEL_WIRE_F32) {
+      for (int64_t i = 0; i < m; i++) pixel_wire_put(dst + 12 * i, PIXEL_WIRE_F32, pos[i], zbuf[pos[i]]);
+    } else {
+      for (int64_t i = 0; i < m; i++) q->inexact |= pixel_wire_put(dst + q->pixel_bytes * i, q->layout, pos[i], zbuf[pos[i]]);
+    }
+    q->used += m * q->pixel_bytes;
+    h->count += (uint32_t)m;
+    pos += m;
+    n -= m;
+  }
+}
 /* Makes sure the queue has at least one (possibly empty) message, so the last flag can go. */
 static inline void pixel_queue_close(PixelQueue* q) {
   if (q->chunk_start < 0) pixel_queue_open_message(q);
