@@ -248,11 +248,24 @@ def claims_section(d, claims, notes):
     return lines, summary
 
 
+def scheme_tables(text):
+    """The per-scheme time tables of a zoomin.py tables.txt (those headed 'The time'): the other
+    tables need the paper's scheme pairs (DPFL beside DPFSL), which a modern-scheme sweep lacks."""
+    keep = []
+    for block in text.strip().split("\n\n"):
+        if block.lstrip().split("\n")[0].startswith("Table") and "The time" in block.split("\n")[0]:
+            keep.append(block.strip("\n"))
+    return "\n\n".join(keep) if keep else text.rstrip()
+
+
 def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--delta", required=True, help="zoomin.py --out folder of the simulated Delta sweep")
     ap.add_argument("--modern", help="the same for the simulated modern cluster")
     ap.add_argument("--real", help="the same for this machine")
+    ap.add_argument("--schemes-delta", help="zoomin.py --out folder of the modern schemes beside DPFSL (Teapot, "
+                    "--schemes dpfsl,direct,radixk,swap23) on the simulated Delta")
+    ap.add_argument("--schemes-modern", help="the same on the simulated modern cluster")
     ap.add_argument("--claims", default=os.path.join(ROOT, "bench", "paper_claims.json"))
     ap.add_argument("--notes", default=os.path.join(ROOT, "bench", "results_notes.json"))
     ap.add_argument("--preamble", default=os.path.join(ROOT, "bench", "results_preamble.md"),
@@ -293,6 +306,20 @@ def main():
         lines, summary = claims_section(modern, claims, {})
         md += ["The same claims on the modern cluster (%s): what changes when the network is 1990s-free." % summary,
                ""] + lines + [""]
+    for folder, machine, tag in ((a.schemes_delta, "the simulated Delta", "delta"),
+                                 (a.schemes_modern, "the simulated modern cluster", "modern")):
+        if not folder:
+            continue
+        md += ["## The modern schemes beside DPFSL on %s (issue 17)" % machine, "",
+               "Direct send (IceT's DIRECT), radix-k (Peterka et al. 2009) and 2-3 swap (Yu et al. 2008) under "
+               "the schemes' one contract, on the same 20 Teapot frames (docs/COMPOSITION.md, \"The modern "
+               "schemes on the simulated machines\"):", "", "```", scheme_tables(load(folder)["text"]), "```", ""]
+        plot = os.path.join(folder, "rate-teapot.png")
+        if os.path.exists(plot):
+            fig_dir = os.path.join(os.path.dirname(os.path.abspath(a.out)), "results")
+            os.makedirs(fig_dir, exist_ok=True)
+            shutil.copyfile(plot, os.path.join(fig_dir, "rate-teapot-schemes-%s.png" % tag))
+            md += ["![rate-teapot-schemes-%s](results/rate-teapot-schemes-%s.png)" % (tag, tag), ""]
     if a.real:
         real = load(a.real)
         md += ["## This machine (mpirun)", "", "```", real["text"].rstrip(), "```", ""]
