@@ -30,7 +30,8 @@ typedef struct DeltaCompositor DeltaCompositor;
  * pixel keys plus the scheme's own pre-processing (bounding boxes, active-pixel queues); the
  * composition proper; the collect of the picture to rank 0; and the whole call (total_s, what a
  * compositor such as IceT reports: not the sum of the three, as each part's slowest rank may be
- * another). */
+ * another). Direct send overlaps the first two: its prepare is 0, its collect the closing
+ * agreement on bad images. */
 typedef struct DeltaComposeTimes {
   double prepare_s, compose_s, collect_s, total_s;
 } DeltaComposeTimes;
