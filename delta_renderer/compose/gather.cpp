@@ -116,6 +116,12 @@ static inline int drawn_at(const pixel_t* zbuf, const uint8_t* image, const uint
   return zbuf ? zbuf[t] != PIXEL_EMPTY : memcmp(image + RGB_BYTES * (size_t)t, bg, RGB_BYTES) != 0;
 }
 
+static inline int keys_all_empty(const pixel_t* keys) {
+  pixel_t all = PIXEL_EMPTY;
+  for (int j = 0; j < 16; j++) all &= keys[j];
+  return all == PIXEL_EMPTY;
+}
+
 static int64_t pack_drawn_runs(GatherContext* g, const pixel_t* zbuf, const uint8_t* image, const PixelRun* runs,
                                int32_t count, const uint8_t bg[3]) {
   uint8_t* colours = g->scratch + sizeof(SpanHeader);
@@ -124,6 +130,8 @@ static int64_t pack_drawn_runs(GatherContext* g, const pixel_t* zbuf, const uint
     const int32_t b = runs[k].begin, e = runs[k].end;
     int32_t t = b;
     while (t < e) {
+      if (zbuf) /* 16 empty keys at once (one AND) */
+        while (t + 16 <= e && keys_all_empty(zbuf + t)) t += 16;
       while (t < e && !drawn_at(zbuf, image, bg, t)) t++;
       if (t == e) break;
       const int32_t start = t;
@@ -195,10 +203,15 @@ static void receive_runs(GatherContext* g, long type, const RunSet* s, const Pix
     compose_fatal(type, node, "its runs hold %lld pixels; its header says %u", (long long)placed, h.pixels);
 }
 
-/* The background over the pixels of runs in the picture. */
+/* The background over the pixels of runs in the picture, 16 pixels (48 bytes) a copy. */
 static void fill_background(uint8_t* image, const PixelRun* runs, int32_t count, const uint8_t bg[3]) {
-  for (int32_t k = 0; k < count; k++)
-    for (int32_t t = runs[k].begin; t < runs[k].end; t++) memcpy(image + RGB_BYTES * (size_t)t, bg, RGB_BYTES);
+  uint8_t blank[RGB_BYTES * 16];
+  for (int j = 0; j < 16; j++) memcpy(blank + RGB_BYTES * j, bg, RGB_BYTES);
+  for (int32_t k = 0; k < count; k++) {
+    int32_t t = runs[k].begin;
+    for (; t + 16 <= runs[k].end; t += 16) memcpy(image + RGB_BYTES * (size_t)t, blank, sizeof blank);
+    for (; t < runs[k].end; t++) memcpy(image + RGB_BYTES * (size_t)t, bg, RGB_BYTES);
+  }
 }
 
 /* One part from node `from` into the picture, by the way the gather was set up (the runs' part
