@@ -1,11 +1,12 @@
 /* compose_bench.cpp: composition time per frame of each scheme of §4 on this machine, on the
  * same synthetic frame for every scheme and node count: SYNTH_COVER38's discs (about 38% of the
- * screen covered in all, as in the IceT figures the issue quotes) dealt round the nodes.
+ * screen covered in all) dealt round the nodes. It compares the schemes with each other; against
+ * IceT, on the images IceT was timed on, see bench/compose_icet.py.
  *
  * Per scheme, each the maximum over nodes after a gsync'ed start, median (and best) of --reps
  * frames: Comp = the paper's Comp, after the scheme's pre-processing (PPB's boxes, DPF's queues,
  * which §5 counts in Rend); All = pre-processing and Comp, from a finished sub-image to the
- * composed region, which is what a compositing library such as IceT is timed on; Total =
+ * composed region (a compositing library's call, less the keys and the collect); Total =
  * drawing the sub-image (the fake renderer) and composing, where DPFS/DPFSL's overlap shows.
  * Also pixels, bytes and messages sent per node per frame. Prints figures; never fails on speed.
  *
@@ -212,11 +213,11 @@ int main(int argc, char** argv) {
     }
     compose_free(&ctx);
   }
-  /* the issue's goals, as far as the schemes they name were run (one rank composes nothing) */
+  /* the ratios between the schemes run (one rank composes nothing). No IceT figure here: the
+   * synthetic frame is not the images IceT was timed on, and Comp leaves out the keys and the
+   * collect; bench/compose_icet.py compares with IceT (docs/COMPOSITION.md, "Against IceT") */
   if (me == 0 && nodes > 1 && ran_dpfl) {
-    const double icet = nodes <= 2 ? 1.0 : nodes <= 4 ? 1.9 : 3.3;
-    printf("DPFL: comp %.3f ms, all %.3f ms; IceT's best %.1f ms (the issue's figure for %d ranks)",
-           dpfl_comp * 1e3, dpfl_all * 1e3, icet, nodes <= 2 ? 2 : nodes <= 4 ? 4 : 8);
+    printf("DPFL: comp %.3f ms, all %.3f ms", dpfl_comp * 1e3, dpfl_all * 1e3);
     if (ran_pp) printf("; PP comp / DPFL comp = %.1fx", pp_comp / dpfl_comp);
     if (ran_dpfsl) printf("; DPFSL total / DPFL total = %.2f", dpfsl_total / dpfl_total);
     printf("\n");
