@@ -337,13 +337,6 @@ void compose_reference_add(pixel_t* acc, const pixel_t* subimage, int64_t pixels
   for (int64_t t = 0; t < pixels; t++) acc[t] = pixel_min(acc[t], subimage[t]);
 }
 
-/* The first bad depth of depth[begin, end), or -1. */
-static int64_t first_bad_depth(const float* depth, int64_t begin, int64_t end) {
-  for (int64_t t = begin; t < end; t++)
-    if (depth_bad(depth[t])) return t;
-  return -1;
-}
-
 PIXEL_SCREEN_LOOP int64_t compose_keys_from_depth_rgba(const float* depth, const uint8_t* rgba, int64_t pixels,
                                                        pixel_t* out) {
   /* blocks with nothing drawn only store PIXEL_EMPTY; the others one branch-free pass each; a
@@ -364,7 +357,7 @@ PIXEL_SCREEN_LOOP int64_t compose_keys_from_depth_rgba(const float* depth, const
     memcpy(out + t0, block, sizeof(pixel_t) * (size_t)(t1 - t0));
     bad |= bad_here;
   }
-  return bad ? first_bad_depth(depth, 0, pixels) : -1;
+  return bad ? depth_first_bad(depth, 0, pixels) : -1;
 }
 
 PIXEL_SCREEN_LOOP int64_t compose_keys_listed(const float* depth, const uint8_t* rgba, int64_t pixels, pixel_t* out,
@@ -384,7 +377,7 @@ PIXEL_SCREEN_LOOP int64_t compose_keys_listed(const float* depth, const uint8_t*
     if (bad) { /* out empty again where this block wrote: the caller clears only what is listed */
       for (int64_t t = t0; t < t1; t++) out[t] = PIXEL_EMPTY;
       *count = n;
-      return first_bad_depth(depth, t0, t1);
+      return depth_first_bad(depth, t0, t1);
     }
     for (int64_t t = t0; t < t1; t++) {
       active[n] = (uint32_t)t;

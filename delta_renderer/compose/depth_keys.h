@@ -68,4 +68,12 @@ static inline uint32_t block_keys(const float* depth, const uint8_t* rgba, int64
 /* 1 where a depth is bad: outside [0, 1], NaN included. */
 static inline uint32_t depth_bad(float z) { return (uint32_t)!(z >= 0.0f && z <= 1.0f); }
 
+/* The first bad depth of depth[begin, end), or -1: the slow search the block loops make only
+ * once they have seen a bad depth somewhere. */
+static inline int64_t depth_first_bad(const float* depth, int64_t begin, int64_t end) {
+  for (int64_t t = begin; t < end; t++)
+    if (depth_bad(depth[t])) return t;
+  return -1;
+}
+
 #endif

@@ -14,9 +14,9 @@ enum { RGB = 3 };
 
 PIXEL_SCREEN_LOOP int64_t direct_paint_picture(const float* depth, const uint8_t* rgba, int64_t pixels,
                                                const uint8_t bg[3], uint8_t* picture) {
-  const uint32_t b = (uint32_t)bg[0] | (uint32_t)bg[1] << 8 | (uint32_t)bg[2] << 16;
+  const uint32_t b = rgb8_word(bg);
   uint8_t blank[RGB * KEY_BLOCK];
-  for (int i = 0; i < KEY_BLOCK; i++) memcpy(blank + RGB * i, bg, RGB);
+  rgb8_fill16(blank, bg);
   uint32_t bad = 0;
   int64_t t = 0;
   for (; t + KEY_BLOCK <= pixels; t += KEY_BLOCK) {
@@ -41,10 +41,7 @@ PIXEL_SCREEN_LOOP int64_t direct_paint_picture(const float* depth, const uint8_t
     memcpy(picture + RGB * t, drawn ? rgba + 4 * t : bg, RGB);
     bad |= bad_here;
   }
-  if (bad)
-    for (int64_t k = 0; k < pixels; k++)
-      if (depth_bad(depth[k])) return k;
-  return -1;
+  return bad ? depth_first_bad(depth, 0, pixels) : -1;
 }
 
 int direct_pieces(int num_nodes) { return num_nodes <= 8 ? DIRECT_MAX_PIECES : 1; }
@@ -102,13 +99,13 @@ static void hold_runs(ComposeContext* ctx, const unsigned char* msg, long from) 
   ctx->direct_held_count += spans;
 }
 
-/* Node 0's own band p into the picture; -1, or its first bad pixel. */
-static int64_t paint_band(const ComposeContext* ctx, int p, int pieces, const float* depth, const uint8_t* rgba,
-                          const uint8_t background[3], uint8_t* picture) {
+/* Node 0's own band p into the picture; *bad, if still -1, gets its first bad pixel. */
+static void paint_band(const ComposeContext* ctx, int p, int pieces, const float* depth, const uint8_t* rgba,
+                       const uint8_t background[3], uint8_t* picture, int64_t* bad) {
   int64_t begin, end;
   piece_range(ctx, p, pieces, &begin, &end);
-  const int64_t bad = direct_paint_picture(depth + begin, rgba + 4 * begin, end - begin, background, picture + 3 * begin);
-  return bad < 0 ? -1 : begin + bad;
+  const int64_t b = direct_paint_picture(depth + begin, rgba + 4 * begin, end - begin, background, picture + 3 * begin);
+  if (*bad < 0 && b >= 0) *bad = begin + b;
 }
 
 int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* depth, const uint8_t* rgba,
@@ -130,19 +127,14 @@ int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* 
   for (int m = 0; m < total; m++) {
     const int k = m & 1;
     int arrived = 0; /* msgdone's 1 completes (and releases) the receive, as msgwait does */
-    while (painted < pieces && !(arrived = (int)msgdone(rmid[k]))) {
-      const int64_t b = paint_band(ctx, painted++, pieces, depth, rgba, background, picture);
-      if (bad < 0) bad = b;
-    }
+    while (painted < pieces && !(arrived = (int)msgdone(rmid[k])))
+      paint_band(ctx, painted++, pieces, depth, rgba, background, picture, &bad);
     if (!arrived) msgwait(rmid[k]);
     const long got = infocount(), from = infonode();
     if (from < 1 || from >= ctx->num_nodes || ctx->span_slot[from] >= pieces)
       compose_fatal(MSG_DIRECT, from, "no more of a sub-image comes from that node");
     const int p = ctx->span_slot[from]++;
-    while (painted <= p) {
-      const int64_t b = paint_band(ctx, painted++, pieces, depth, rgba, background, picture);
-      if (bad < 0) bad = b;
-    }
+    while (painted <= p) paint_band(ctx, painted++, pieces, depth, rgba, background, picture, &bad);
     int64_t begin, end;
     piece_range(ctx, p, pieces, &begin, &end);
     const int last = --band_left[p] == 0;
@@ -165,10 +157,8 @@ int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* 
     compose_charge(ctx); /* this node's composition of that message */
     rmid[k] = m + 2 < total ? irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity) : -1;
   }
-  while (painted < pieces) { /* alone, or nothing came into the last bands */
-    const int64_t b = paint_band(ctx, painted++, pieces, depth, rgba, background, picture);
-    if (bad < 0) bad = b;
-  }
+  while (painted < pieces) /* alone, or nothing came into the last bands */
+    paint_band(ctx, painted++, pieces, depth, rgba, background, picture, &bad);
   for (int n = 1; n < ctx->num_nodes; n++) ctx->span_slot[n] = -1;
   c->pixels_scanned += ctx->screen_pixels;
   return bad;

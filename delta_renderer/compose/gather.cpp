@@ -50,9 +50,9 @@ void gather_free(GatherContext* g) {
  * 48 bytes of background, the others a colour or the background by a select that vectorises
  * (a clone per instruction set, chosen at load). */
 PIXEL_SCREEN_LOOP static void resolve_rgb8(const pixel_t* keys, int64_t n, const uint8_t bg[3], uint8_t* out) {
-  const uint32_t b = (uint32_t)bg[0] | (uint32_t)bg[1] << 8 | (uint32_t)bg[2] << 16;
+  const uint32_t b = rgb8_word(bg);
   uint8_t blank[RGB_BYTES * 16];
-  for (int j = 0; j < 16; j++) memcpy(blank + RGB_BYTES * j, bg, RGB_BYTES);
+  rgb8_fill16(blank, bg);
   int64_t i = 0;
   for (; i + 16 <= n; i += 16) {
     pixel_t all = PIXEL_EMPTY;
@@ -206,7 +206,7 @@ static void receive_runs(GatherContext* g, long type, const RunSet* s, const Pix
 /* The background over the pixels of runs in the picture, 16 pixels (48 bytes) a copy. */
 static void fill_background(uint8_t* image, const PixelRun* runs, int32_t count, const uint8_t bg[3]) {
   uint8_t blank[RGB_BYTES * 16];
-  for (int j = 0; j < 16; j++) memcpy(blank + RGB_BYTES * j, bg, RGB_BYTES);
+  rgb8_fill16(blank, bg);
   for (int32_t k = 0; k < count; k++) {
     int32_t t = runs[k].begin;
     for (; t + 16 <= runs[k].end; t += 16) memcpy(image + RGB_BYTES * (size_t)t, blank, sizeof blank);

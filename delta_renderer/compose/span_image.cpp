@@ -76,13 +76,7 @@ PIXEL_SCREEN_LOOP int64_t span_pack_buffers(const float* depth, const uint8_t* r
     }
     prev = (mask >> (len - 1)) & 1;
   }
-  if (bad_seen) {
-    for (int64_t t = begin; t < end; t++)
-      if (depth_bad(depth[t])) {
-        *bad = t;
-        return -1;
-      }
-  }
+  if (bad_seen && (*bad = depth_first_bad(depth, begin, end)) >= 0) return -1;
   for (int64_t k = 0; k < r; k++) runs[k].length = (uint32_t)((k + 1 < r ? runs[k + 1].length : n) - runs[k].length);
   *active = n;
   return span_finish(msg, runs, (uint32_t)r, n);
@@ -94,7 +88,7 @@ int64_t span_check(const unsigned char* msg, long bytes, int64_t begin, int64_t 
   memcpy(&h, msg, sizeof h);
   if ((int64_t)bytes != (int64_t)sizeof h + (int64_t)sizeof(SpanRun) * h.spans + 8 * (int64_t)h.pixels)
     compose_fatal(type, node, "%u spans of %u pixels do not fill its %ld bytes", h.spans, h.pixels, bytes);
-  const SpanRun* runs = (const SpanRun*)(msg + sizeof h + 8 * (size_t)h.pixels);
+  const SpanRun* runs = (const SpanRun*)(msg + sizeof h + 8 * (size_t)h.pixels); /* as span_parts places them */
   int64_t at = begin, pixels = 0;
   for (uint32_t k = 0; k < h.spans; k++) {
     SpanRun r;
@@ -112,9 +106,8 @@ int64_t span_check(const unsigned char* msg, long bytes, int64_t begin, int64_t 
 
 int64_t span_composite(pixel_t* zbuf, const unsigned char* msg) {
   SpanHeader h;
-  memcpy(&h, msg, sizeof h);
-  const unsigned char* keys = msg + sizeof h;
-  const SpanRun* runs = (const SpanRun*)(keys + 8 * (size_t)h.pixels);
+  const unsigned char* keys;
+  const SpanRun* runs = span_parts(msg, &h, &keys);
   for (uint32_t k = 0; k < h.spans; k++) {
     SpanRun r;
     memcpy(&r, runs + k, sizeof r);
@@ -129,21 +122,27 @@ int64_t span_composite(pixel_t* zbuf, const unsigned char* msg) {
   return h.pixels;
 }
 
+/* Pixel t's minimum of what zbuf holds, this node's own key (from its buffers) and the received
+ * key at key_bytes: direct send's composition of a pixel. */
+static inline pixel_t min_with_own(const pixel_t* zbuf, int64_t t, const float* depth, const uint8_t* rgba,
+                                   const unsigned char* key_bytes) {
+  uint32_t drawn, bad;
+  const pixel_t own = key_at(depth, rgba, t, &bad, &drawn);
+  pixel_t key;
+  memcpy(&key, key_bytes, 8);
+  return pixel_min(pixel_min(zbuf[t], own), key);
+}
+
 int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba) {
   SpanHeader h;
-  memcpy(&h, msg, sizeof h);
-  const unsigned char* keys = msg + sizeof h;
-  const SpanRun* runs = (const SpanRun*)(keys + 8 * (size_t)h.pixels);
+  const unsigned char* keys;
+  const SpanRun* runs = span_parts(msg, &h, &keys);
   for (uint32_t k = 0; k < h.spans; k++) {
     SpanRun r;
     memcpy(&r, runs + k, sizeof r);
     for (uint32_t i = 0; i < r.length; i++) {
       const int64_t t = (int64_t)r.start + i;
-      uint32_t drawn, bad;
-      const pixel_t own = key_at(depth, rgba, t, &bad, &drawn);
-      pixel_t key;
-      memcpy(&key, keys + 8 * (size_t)i, 8);
-      zbuf[t] = pixel_min(pixel_min(zbuf[t], own), key);
+      zbuf[t] = min_with_own(zbuf, t, depth, rgba, keys + 8 * (size_t)i);
     }
     keys += 8 * (size_t)r.length;
   }
@@ -153,10 +152,9 @@ int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const fl
 int64_t span_composite_final(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba,
                              const uint8_t background[3], uint8_t* picture) {
   SpanHeader h;
-  memcpy(&h, msg, sizeof h);
-  const unsigned char* keys = msg + sizeof h;
-  const SpanRun* runs = (const SpanRun*)(keys + 8 * (size_t)h.pixels);
-  const pixel_t bg = (pixel_t)background[0] | (pixel_t)background[1] << 8 | (pixel_t)background[2] << 16;
+  const unsigned char* keys;
+  const SpanRun* runs = span_parts(msg, &h, &keys);
+  const pixel_t bg = rgb8_word(background);
   for (uint32_t k = 0; k < h.spans; k++) {
     SpanRun r;
     memcpy(&r, runs + k, sizeof r);
@@ -164,11 +162,7 @@ int64_t span_composite_final(pixel_t* zbuf, const unsigned char* msg, const floa
     uint32_t colour = 0;
     for (uint32_t i = 0; i < r.length; i++) {
       const int64_t t = (int64_t)r.start + i;
-      uint32_t drawn, bad;
-      const pixel_t own = key_at(depth, rgba, t, &bad, &drawn);
-      pixel_t key;
-      memcpy(&key, keys + 8 * (size_t)i, 8);
-      const pixel_t now = pixel_min(pixel_min(zbuf[t], own), key);
+      const pixel_t now = min_with_own(zbuf, t, depth, rgba, keys + 8 * (size_t)i);
       zbuf[t] = PIXEL_EMPTY;
       colour = (uint32_t)(now == PIXEL_EMPTY ? bg : now);
       if (i + 1 < r.length) memcpy(picture + 3 * (size_t)t, &colour, 4);

@@ -59,14 +59,22 @@ int64_t span_composite(pixel_t* zbuf, const unsigned char* msg);
  * the minimum of the three. The message's runs say where it wrote. Returns the pixels. */
 int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba);
 
+/* A message's parts as the layout above places them: *h its header, *keys its first key; returns
+ * its runs (h->spans of them; for a checked message, or one whose header fits its length). */
+static inline const SpanRun* span_parts(const unsigned char* msg, SpanHeader* h, const unsigned char** keys) {
+  memcpy(h, msg, sizeof *h);
+  *keys = msg + sizeof *h;
+  return (const SpanRun*)(*keys + 8 * (size_t)h->pixels);
+}
+
 /* The runs of a checked message, and how many. */
 static inline const SpanRun* span_runs_of(const unsigned char* msg, uint32_t* spans) {
   SpanHeader h;
-  memcpy(&h, msg, sizeof h);
+  const unsigned char* keys;
+  const SpanRun* runs = span_parts(msg, &h, &keys);
   *spans = h.spans;
-  return (const SpanRun*)(msg + sizeof h + 8 * (size_t)h.pixels);
+  return runs;
 }
-
 /* The same for the picture's last message: each of its pixels' colour goes straight into the
  * picture (3 bytes a pixel; background where still empty) and its place in zbuf is emptied, so
  * only the pixels of earlier messages it does not reach are left for the caller to resolve

@@ -50,6 +50,16 @@ static inline uint32_t pixel_rgba(pixel_t p) { return (uint32_t)p; }
 
 static inline pixel_t pixel_min(pixel_t a, pixel_t b) { return a < b ? a : b; }
 
+/* A 3-byte colour as the low three bytes of a packed colour. */
+static inline uint32_t rgb8_word(const uint8_t colour[3]) {
+  return (uint32_t)colour[0] | (uint32_t)colour[1] << 8 | (uint32_t)colour[2] << 16;
+}
+
+/* 16 pixels of one 3-byte colour (48 bytes): what a run of empty pixels becomes, a copy at a time. */
+static inline void rgb8_fill16(uint8_t out[48], const uint8_t colour[3]) {
+  for (int j = 0; j < 16; j++) memcpy(out + 3 * j, colour, 3);
+}
+
 /* Four packed colours' low three bytes (R, G, B) as 12 bytes of a picture: three 32-bit stores,
  * so loops over many pixels vectorise. */
 static inline void rgb8_store4(const uint32_t colour[4], uint8_t* out) {
