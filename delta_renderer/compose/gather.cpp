@@ -102,11 +102,17 @@ static void send_message(GatherContext* g, long type, int64_t bytes, long to) {
 }
 
 /* One part into the picture: its size and sender checked before it is placed. */
-static void receive_part(GatherContext* g, long type, const RunSet* s, const PixelRun* runs, long from) {
+static void receive_part(GatherContext* g, uint8_t* image, long type, const RunSet* s, const PixelRun* runs,
+                         long from) {
   const long bytes = (long)(s->pixels * RGB_BYTES);
+  if (s->count == 1) { /* one run: straight into its place */
+    crecv(type, image + (size_t)RGB_BYTES * runs[0].begin, bytes);
+    portion_msg_check(type, infocount(), infonode(), bytes, from);
+    return;
+  }
   crecv(type, g->scratch, bytes);
   portion_msg_check(type, infocount(), infonode(), bytes, from);
-  copy_runs(g->image, runs, s->count, g->scratch, 1);
+  copy_runs(image, runs, s->count, g->scratch, 1);
 }
 
 /* GATHER_RUNS: the drawn pixels of a part into g->scratch as a message; returns its bytes. The
@@ -164,8 +170,42 @@ static int64_t pack_drawn_runs(GatherContext* g, const pixel_t* zbuf, const uint
   return (int64_t)sizeof h + RGB_BYTES * (int64_t)pixels + (int64_t)sizeof(SpanRun) * spans;
 }
 
-/* GATHER_RUNS: one part's message, checked, into the picture (whose part is the background). */
-static void receive_runs(GatherContext* g, long type, const RunSet* s, const PixelRun* runs, long from) {
+/* Where a part's packed pixels go in the picture: its runs, walked forward. */
+struct PartCursor {
+  const PixelRun* runs;
+  int32_t k;    /* the run holding packed offset base */
+  int64_t base; /* packed offset of runs[k].begin */
+};
+
+/* Packed pixels [at, at + n) of the part (at at or past the cursor's run) into the picture: the
+ * colours from src, or the background (blank: 16 of it) where src is NULL. */
+static void place_packed(PartCursor* c, uint8_t* image, int64_t at, int64_t n, const uint8_t* src,
+                         const uint8_t* blank) {
+  while (n > 0) {
+    while (at >= c->base + (c->runs[c->k].end - c->runs[c->k].begin)) {
+      c->base += c->runs[c->k].end - c->runs[c->k].begin;
+      c->k++;
+    }
+    const int64_t room = c->base + (c->runs[c->k].end - c->runs[c->k].begin) - at;
+    const int64_t m = n < room ? n : room;
+    uint8_t* dst = image + RGB_BYTES * (size_t)(c->runs[c->k].begin + (at - c->base));
+    if (src) {
+      memcpy(dst, src, RGB_BYTES * (size_t)m);
+      src += RGB_BYTES * m;
+    } else {
+      int64_t i = 0;
+      for (; i + 16 <= m; i += 16) memcpy(dst + RGB_BYTES * i, blank, RGB_BYTES * 16);
+      memcpy(dst + RGB_BYTES * i, blank, RGB_BYTES * (size_t)(m - i));
+    }
+    at += m;
+    n -= m;
+  }
+}
+
+/* GATHER_RUNS: one part's message, checked, into the picture: its runs' colours, the background
+ * between them (each pixel of the part written once). */
+static void receive_runs(GatherContext* g, uint8_t* image, long type, const RunSet* s, const PixelRun* runs,
+                         long from, const uint8_t background[3]) {
   crecv(type, g->scratch, (long)g->scratch_bytes);
   const long bytes = infocount(), node = infonode();
   pixel_msg_check_sender(type, node, from);
@@ -178,65 +218,50 @@ static void receive_runs(GatherContext* g, long type, const RunSet* s, const Pix
                   h.pixels, bytes, (long long)s->pixels);
   const uint8_t* colours = g->scratch + sizeof h;
   const uint8_t* span_bytes = colours + RGB_BYTES * (size_t)h.pixels;
-  int32_t k = 0;
-  int64_t base = 0, at_least = 0, placed = 0;
+  uint8_t blank[RGB_BYTES * 16];
+  rgb8_fill16(blank, background);
+  PartCursor cur = {runs, 0, 0};
+  int64_t filled = 0, placed = 0; /* packed offsets: the part up to filled is written */
   for (uint32_t q = 0; q < h.spans; q++) {
     SpanRun sr;
     memcpy(&sr, span_bytes + sizeof sr * q, sizeof sr);
-    if ((int64_t)sr.start < at_least || sr.length == 0 || (int64_t)sr.start + sr.length > s->pixels ||
+    if ((int64_t)sr.start < filled || sr.length == 0 || (int64_t)sr.start + sr.length > s->pixels ||
         placed + sr.length > (int64_t)h.pixels)
       compose_fatal(type, node, "run %u (%u pixels at %u) lies outside the part's %lld pixels or before the run before it",
                     q, sr.length, sr.start, (long long)s->pixels);
-    at_least = (int64_t)sr.start + sr.length;
-    int64_t at = sr.start, left = sr.length;
-    while (left > 0) { /* the run may cross the part's runs */
-      while (at >= base + (runs[k].end - runs[k].begin)) base += runs[k].end - runs[k].begin, k++;
-      const int64_t n = left < base + (runs[k].end - runs[k].begin) - at ? left : base + (runs[k].end - runs[k].begin) - at;
-      memcpy(g->image + RGB_BYTES * (size_t)(runs[k].begin + (at - base)), colours + RGB_BYTES * (size_t)placed,
-             RGB_BYTES * (size_t)n);
-      at += n;
-      left -= n;
-      placed += n;
-    }
+    place_packed(&cur, image, filled, (int64_t)sr.start - filled, NULL, blank);
+    place_packed(&cur, image, sr.start, sr.length, colours + RGB_BYTES * (size_t)placed, blank);
+    filled = (int64_t)sr.start + sr.length;
+    placed += sr.length;
   }
   if (placed != (int64_t)h.pixels)
     compose_fatal(type, node, "its runs hold %lld pixels; its header says %u", (long long)placed, h.pixels);
-}
-
-/* The background over the pixels of runs in the picture, 16 pixels (48 bytes) a copy. */
-static void fill_background(uint8_t* image, const PixelRun* runs, int32_t count, const uint8_t bg[3]) {
-  uint8_t blank[RGB_BYTES * 16];
-  rgb8_fill16(blank, bg);
-  for (int32_t k = 0; k < count; k++) {
-    int32_t t = runs[k].begin;
-    for (; t + 16 <= runs[k].end; t += 16) memcpy(image + RGB_BYTES * (size_t)t, blank, sizeof blank);
-    for (; t < runs[k].end; t++) memcpy(image + RGB_BYTES * (size_t)t, bg, RGB_BYTES);
-  }
+  place_packed(&cur, image, filled, s->pixels - filled, NULL, blank);
 }
 
 /* One part from node `from` into the picture, by the way the gather was set up (the runs' part
  * starts as the background). */
-static void take_part(GatherContext* g, long type, const RunSet* s, const PixelRun* runs, long from,
+static void take_part(GatherContext* g, uint8_t* image, long type, const RunSet* s, const PixelRun* runs, long from,
                       const uint8_t background[3]) {
   if (g->collect == GATHER_RUNS) {
-    fill_background(g->image, runs, s->count, background);
-    receive_runs(g, type, s, runs, from);
+    receive_runs(g, image, type, s, runs, from, background);
   } else {
-    receive_part(g, type, s, runs, from);
+    receive_part(g, image, type, s, runs, from);
   }
 }
 
 const uint8_t* gather_to_node0(GatherContext* g, const RegionMap* map, int my_node, const pixel_t* zbuf,
-                               const uint8_t background[3]) {
+                               const uint8_t background[3], uint8_t* picture) {
   const int c = map->cols, r = map->rows;
   const int i = my_node / c, j = my_node % c;
   g->bytes_sent = 0;
   g->messages_sent = 0;
   const RunSet* own = &map->node_sets[my_node];
+  uint8_t* image = my_node == 0 && picture ? picture : g->image;
   if (map->layout == REGION_DISPLAY) { /* node 0 holds the picture already: nothing travels */
     if (my_node != 0) return NULL;
-    resolve_rgb8(zbuf, (int64_t)map->width * map->height, background, g->image);
-    return g->image;
+    resolve_rgb8(zbuf, (int64_t)map->width * map->height, background, image);
+    return image;
   }
   const PixelRun* runs = region_node_runs(map, my_node);
   const int as_runs = g->collect == GATHER_RUNS;
@@ -248,20 +273,20 @@ const uint8_t* gather_to_node0(GatherContext* g, const RegionMap* map, int my_no
   }
   /* column 0: its own part, then its row's, into the picture */
   for (int32_t k = 0; k < own->count; k++)
-    resolve_rgb8(zbuf + runs[k].begin, runs[k].end - runs[k].begin, background, g->image + RGB_BYTES * runs[k].begin);
+    resolve_rgb8(zbuf + runs[k].begin, runs[k].end - runs[k].begin, background, image + RGB_BYTES * runs[k].begin);
   for (int jj = 1; jj < c; jj++) {
     const int node = i * c + jj;
-    take_part(g, MSG_GATHER_X + jj, &map->node_sets[node], region_node_runs(map, node), node, background);
+    take_part(g, image, MSG_GATHER_X + jj, &map->node_sets[node], region_node_runs(map, node), node, background);
   }
   if (i != 0) {
     const RunSet* s = &map->row_sets[i];
     const PixelRun* row = region_row_runs(map, i);
-    const int64_t bytes = as_runs ? pack_drawn_runs(g, NULL, g->image, row, s->count, background)
-                                  : copy_runs(g->image, row, s->count, g->scratch, 0) * RGB_BYTES;
+    const int64_t bytes = as_runs ? pack_drawn_runs(g, NULL, image, row, s->count, background)
+                                  : copy_runs(image, row, s->count, g->scratch, 0) * RGB_BYTES;
     send_message(g, MSG_GATHER_Y + i, bytes, 0);
     return NULL;
   }
   for (int ii = 1; ii < r; ii++)
-    take_part(g, MSG_GATHER_Y + ii, &map->row_sets[ii], region_row_runs(map, ii), (long)ii * c, background);
-  return g->image;
+    take_part(g, image, MSG_GATHER_Y + ii, &map->row_sets[ii], region_row_runs(map, ii), (long)ii * c, background);
+  return image;
 }

@@ -6,7 +6,7 @@
  * empty): after composition no depth is needed, and the paper's gather times (Table 10, 0.051
  * to 0.082 s for 512 x 512) are those of about 3 bytes per pixel into node 0. GATHER_RUNS sends
  * only the drawn pixels' colours, as runs (the message: SpanHeader, the colours, then the runs
- * as SpanRun in the part's packed order). */
+ * as SpanRun in the part's packed order); the receiver writes the background between them. */
 #ifndef DELTA_GATHER_H
 #define DELTA_GATHER_H
 
@@ -21,8 +21,8 @@
 enum {
   GATHER_FULL = 0, /* §5's: every pixel of a part, 3 bytes of colour (the paper's tables) */
   GATHER_RUNS = 1  /* what the picture holds: the runs of the part's drawn pixels and their colours;
-                    * the receiver starts from the background (issue 17: a collect that costs what
-                    * the picture holds). Same picture, bit for bit. */
+                    * the background between them (issue 17: a collect that costs what the picture
+                    * holds). Same picture, bit for bit. */
 };
 
 struct GatherContext {
@@ -40,9 +40,10 @@ int gather_init(GatherContext* g, const RegionMap* map, int my_node, int collect
 void gather_free(GatherContext* g);
 
 /* Collective. Returns, on node 0, the whole picture (width * height * 3 bytes, top row first,
- * background where empty); NULL on the other nodes. zbuf is only read: each node sends the
- * colours of its final region. */
+ * background where empty): picture itself when node 0 passes one (the caller's buffer, so no
+ * copy follows), else the gather's own; NULL on the other nodes. zbuf is only read: each node
+ * sends the colours of its final region. */
 const uint8_t* gather_to_node0(GatherContext* g, const RegionMap* map, int my_node, const pixel_t* zbuf,
-                               const uint8_t background[3]);
+                               const uint8_t background[3], uint8_t* picture);
 
 #endif

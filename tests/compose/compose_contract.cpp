@@ -180,9 +180,13 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
       CHECK(cn->pixels_sent[0] + cn->pixels_sent[1] == 0, "a sparse scheme sent pixels of an empty frame");
     /* the gather */
     const uint8_t background[3] = {12, 34, 56};
-    for (int how = 0; how < 2; how++) {
-      const uint8_t* picture = gather_to_node0(how ? &gather_runs : &gather, &ctx.map, me, zbuf, background);
+    for (int way = 0; way < 4; way++) { /* full or runs, into the gather's picture or the caller's */
+      const int how = way & 1, into_caller = way >> 1;
+      uint8_t* caller = into_caller && me == 0 ? (uint8_t*)malloc(3 * (size_t)z) : NULL;
+      if (caller) memset(caller, 0xA5, 3 * (size_t)z); /* what was there before must not show */
+      const uint8_t* picture = gather_to_node0(how ? &gather_runs : &gather, &ctx.map, me, zbuf, background, caller);
       CHECK((me == 0) == (picture != NULL), "the gather returned %s picture on node %d", picture ? "a" : "no", me);
+      CHECK(!caller || picture == caller, "the gather did not put the picture into the caller's buffer");
       if (me == 0 && picture) {
         int64_t bad = 0;
         for (int64_t t = 0; t < z; t++) {
@@ -190,9 +194,10 @@ static void run_case(int rows, int cols, int scheme, int width, int height, int 
           pixel_to_rgb8(ref[t], background, want);
           bad += memcmp(want, picture + 3 * t, 3) != 0;
         }
-        CHECK(bad == 0, "frame %d: gathered image (%s) differs in %lld pixels", frame, how ? "runs" : "full",
-              (long long)bad);
+        CHECK(bad == 0, "frame %d: gathered image (%s, %s) differs in %lld pixels", frame, how ? "runs" : "full",
+              into_caller ? "the caller's buffer" : "its own", (long long)bad);
       }
+      free(caller);
     }
     /* the clear: this node's own pixels and what the composition says it wrote */
     for (int64_t k = 0; k < active; k++) zbuf[list[k]] = PIXEL_EMPTY;
