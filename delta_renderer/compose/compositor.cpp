@@ -112,8 +112,9 @@ void delta_compositor_destroy(DeltaCompositor* c) {
   free(c);
 }
 
-/* Every rank learns whether any rank's image was bad (bad >= 0: its first bad pixel), before any
- * rank sends: one agreement. 0 when none was, else -1 with the message in err. */
+/* Every rank learns whether any rank's image was bad (bad >= 0: its first bad pixel): one
+ * agreement, after the exchange, a bad image having taken part as nothing drawn, so that no rank
+ * waits for it before its data goes. 0 when none was, else -1 with the message in err. */
 static int agree_images_good(DeltaCompositor* c, int64_t bad, const float* depth, char* err, size_t errlen) {
   const int me = c->ctx.my_node;
   long failed[1] = {bad >= 0 ? me + 1 : 0}, work[1];
@@ -123,7 +124,8 @@ static int agree_images_good(DeltaCompositor* c, int64_t bad, const float* depth
     snprintf(err, errlen, "compose: rank %d: the depth at row %lld, column %lld is %g; depths must lie in [0, 1]", me,
              (long long)(bad / c->ctx.opt.width), (long long)(bad % c->ctx.opt.width), (double)depth[bad]);
   else
-    snprintf(err, errlen, "compose: rank %ld's image is bad (its message says why); nothing composed", failed[0] - 1);
+    snprintf(err, errlen, "compose: rank %ld's image is bad (its message says why); the picture is not the composite",
+             failed[0] - 1);
   return -1;
 }
 
@@ -137,9 +139,8 @@ static void report_times(DeltaComposeTimes* times, double prepare, double compos
   times->total_s = m[3];
 }
 
-/* Direct send from the buffers (direct_buffers.h): rank 0 paints into the picture itself. The
- * agreement on bad images comes after the exchange, not before: a sender whose image is bad
- * sends a refusal instead, so no rank waits for the others before its message goes. */
+/* Direct send from the buffers (direct_buffers.h): rank 0 paints into the picture itself. A sender
+ * whose image is bad sends a refusal instead of its bands; the agreement comes at the end. */
 static int compose_direct_from_buffers(DeltaCompositor* c, const float* depth, const unsigned char* rgba,
                                        const unsigned char background[3], unsigned char* picture,
                                        DeltaComposeTimes* times, char* err, size_t errlen) {
@@ -170,17 +171,18 @@ int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsig
   double t0 = dclock();
   int64_t bad = c->active ? compose_keys_listed(depth, rgba, pixels, c->zbuf, c->active, &c->active_count)
                           : compose_keys_from_depth_rgba(depth, rgba, pixels, c->zbuf);
-  if (agree_images_good(c, bad, depth, err, errlen) != 0) {
-    if (c->active) reset_sparse(c); /* nothing composed: clears this rank's keys alone */
-    return -1;
+  if (bad >= 0) { /* a bad image takes part as nothing drawn */
+    if (c->active) reset_sparse(c); /* the keys listed before the bad block */
+    else
+      for (int64_t t = 0; t < pixels; t++) c->zbuf[t] = PIXEL_EMPTY;
   }
   double t1 = dclock(), prepared;
   compose_frame_listed(&c->ctx, c->zbuf, c->active, c->active_count, &prepared);
   double t2 = dclock();
-  const uint8_t* gathered = gather_to_node0(&c->gather, &c->ctx.map, me, c->zbuf, background);
-  if (c->active) reset_sparse(c); /* the gathered picture is the gather's own buffer */
+  gather_to_node0(&c->gather, &c->ctx.map, me, c->zbuf, background, picture); /* into the caller's picture */
+  if (c->active) reset_sparse(c);
+  const int failed = agree_images_good(c, bad, depth, err, errlen) != 0; /* collect's */
   double t3 = dclock();
-  if (me == 0 && picture) memcpy(picture, gathered, (size_t)pixels * 3);
   if (times) report_times(times, (t1 - t0) + (prepared - t1), t2 - prepared, t3 - t2, t3 - t0);
-  return 0;
+  return failed ? -1 : 0;
 }

@@ -30,8 +30,8 @@ typedef struct DeltaCompositor DeltaCompositor;
  * pixel keys plus the scheme's own pre-processing (bounding boxes, active-pixel queues); the
  * composition proper; the collect of the picture to rank 0; and the whole call (total_s, what a
  * compositor such as IceT reports: not the sum of the three, as each part's slowest rank may be
- * another). Direct send overlaps the first two: its prepare is 0, its collect the closing
- * agreement on bad images. */
+ * another). The collect ends with the ranks' agreement on bad images. Direct send overlaps the
+ * first two: its prepare is 0, its collect that agreement alone. */
 typedef struct DeltaComposeTimes {
   double prepare_s, compose_s, collect_s, total_s;
 } DeltaComposeTimes;
@@ -48,8 +48,8 @@ DeltaCompositor* delta_compositor_create(int width, int height, const char* sche
  * top row first, RGB) gets the composed image, background where no rank drew; other ranks may
  * pass NULL. times may be NULL. Returns 0, or -1 on every rank when any rank's image is bad (a
  * depth that is NaN or outside [0, 1]): that rank's err names the pixel, the others' say which
- * rank failed; the picture may then hold part of an image (direct send paints into it as it
- * goes). */
+ * rank failed. The ranks agree on that at the end of the call, a bad image having taken part as
+ * nothing drawn, so the picture then holds the others' composite, which is not the answer. */
 int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsigned char* rgba,
                              const unsigned char background[3], unsigned char* picture,
                              DeltaComposeTimes* times, char* err, size_t errlen);
