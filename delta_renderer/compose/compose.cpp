@@ -56,6 +56,7 @@ void compose_options_default(ComposeOptions* opt) {
   opt->message_bytes = COMPOSE_DEFAULT_MESSAGE_BYTES;
   opt->pixel_layout = PIXEL_WIRE_F32; /* the paper's 12-byte active pixel */
   opt->bs_exchange = BS_EXCHANGE_BOTH;  /* a compositor's BS; the paper's renderer asks for ORDERED */
+  opt->ppb_boxes = PPB_BOXES_LIST;      /* a compositor's PPB; the paper's renderer asks for SCAN */
 }
 
 void compose_counters_clear(ComposeCounters* c) { memset(c, 0, sizeof *c); }

@@ -75,12 +75,24 @@ struct ComposeOptions {
                            at most 2^24 pixels */
   int bs_exchange;      /* BS: BS_EXCHANGE_BOTH (the default here) or BS_EXCHANGE_ORDERED (the
                            sort-last renderer's default, the paper's) */
+  int ppb_boxes;        /* PPB: PPB_BOXES_LIST (the default here) or PPB_BOXES_SCAN (the sort-last
+                           renderer's default, the paper's) */
+  int sync_prepared;    /* 1: the schemes that do not overlap rendering meet (gsync) once their
+                           pre-processing is done, before composing: the wait for the slowest
+                           renderer falls before the Rend mark, not in Comp (the sort-last
+                           renderer's --sync-after-render) */
 };
 
 /* How a BS pair swaps its halves (compose_bs.cpp). ORDERED: one direction at a time, the lower
  * node first (the blocking csend/crecv exchange of the paper's time, which its BS timings show:
  * docs/SIMULATED_DELTA.md); BOTH: both halves in flight at once, as a modern BS does. */
 enum BsExchange { BS_EXCHANGE_ORDERED = 0, BS_EXCHANGE_BOTH = 1 };
+
+/* Where PPB's first boxes come from (compose_ppb.cpp). LIST: the renderer's list of the pixels it
+ * drew, O(active pixels), where one came (else a scan); SCAN: a pass over the whole local
+ * Z-buffer, O(screen), as §4.4's PPB had to without hardware that finds active pixels (its Rend
+ * in Table 6 is DPF's plus a constant 13-21 ms from 16 to 512 nodes: docs/SIMULATED_DELTA.md). */
+enum PpbBoxes { PPB_BOXES_LIST = 0, PPB_BOXES_SCAN = 1 };
 
 void compose_options_default(ComposeOptions* opt);
 

@@ -145,6 +145,8 @@ static int run_plan(SortlastRun* r) {
   copt.buffer_bytes = so->buffer_bytes;
   copt.poll_every = so->poll_every;
   copt.bs_exchange = so->bs_exchange;
+  copt.ppb_boxes = so->ppb_boxes;
+  copt.sync_prepared = so->sync_after_render;
   copt.pixel_layout = options_pixel_layout(&ropts->settings); /* the depth it renders */
   if (compose_init(&r->ctx, &copt, r->nodes, r->me, r->err, sizeof r->err) != 0) {
     if (r->me == 0) fprintf(stderr, "%s: %s\n", r->program, r->err);
@@ -449,7 +451,7 @@ static int run_frame(SortlastRun* r, int f, int carried_failure) {
   double mx[2] = {rend, rend + comp}, mxwork[2];
   gdhigh(mx, 2, mxwork);
   double g0 = dclock();
-  const uint8_t* gathered = gather_to_node0(&r->gather, &r->ctx.map, r->me, r->zbuf.pixels, r->background);
+  const uint8_t* gathered = gather_to_node0(&r->gather, &r->ctx.map, r->me, r->zbuf.pixels, r->background, NULL);
   double g = dclock() - g0, gmax[1] = {g}, gwork[1];
   gdhigh(gmax, 1, gwork);
   /* the previous frame's picture, which this frame's start agreed on, written outside the

@@ -21,6 +21,8 @@ struct SortlastOptions {
   int buffer_bytes;         /* --buffer-bytes (4096) */
   int poll_every;           /* --poll-every (30) */
   int bs_exchange;          /* --bs-exchange ordered|both (BsExchange, compose.h; default ordered) */
+  int ppb_boxes;            /* --ppb-boxes scan|list (PpbBoxes, compose.h; default scan) */
+  int sync_after_render;    /* --sync-after-render: ComposeOptions::sync_prepared */
   int check;                /* --check: node 0 renders each frame alone and compares */
   char report[OPTIONS_PATH_LEN];    /* --report FILE.json */
   char dump_dir[OPTIONS_PATH_LEN];  /* --dump-subimages DIR */

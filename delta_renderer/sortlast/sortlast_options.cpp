@@ -17,6 +17,7 @@ void sortlast_options_default(SortlastOptions* so) {
   so->buffer_bytes = COMPOSE_DEFAULT_BUFFER_BYTES;
   so->poll_every = COMPOSE_DEFAULT_POLL_EVERY;
   so->bs_exchange = BS_EXCHANGE_ORDERED; /* the paper's BS (compose_bs.cpp) */
+  so->ppb_boxes = PPB_BOXES_SCAN;        /* the paper's PPB (compose.h's PpbBoxes) */
 }
 
 void sortlast_usage(FILE* f) {
@@ -31,6 +32,10 @@ void sortlast_usage(FILE* f) {
           "  --poll-every N        DPFS/DPFSL: check for messages every N triangles (default %d)\n"
           "  --bs-exchange ordered|both  BS: swap a pair's halves one direction at a time, the lower\n"
           "                        node first (ordered, the default: the paper's BS), or both at once\n"
+          "  --ppb-boxes scan|list PPB: its first boxes from a pass over the whole Z-buffer (scan, the\n"
+          "                        default: the paper's PPB) or from the list of the pixels drawn\n"
+          "  --sync-after-render   the schemes that do not overlap rendering: every node waits for\n"
+          "                        the others (gsync) before composing, the wait counted in Rend\n"
           "  --report FILE.json    per frame and node: Rend, Comp, messages, bytes, pixels\n"
           "  --check               render each frame on node 0 alone too; exit 1 on any difference\n"
           "  --dump-subimages DIR  each node's Z-buffer before composition as DIR/rank-NNN.zc\n"
@@ -52,6 +57,17 @@ static int hook_int(const char* option, const char* value, long lo, long hi, int
 static int hook_text(const char* option, const char* value, char* out, size_t outlen, char* err,
                      size_t errlen) {
   return options_copy_text(option, value, out, outlen, err, errlen) == 0 ? 2 : -1;
+}
+
+/* An option of two words: *out becomes first_value or second_value. */
+static int hook_pair(const char* option, const char* value, const char* first, int first_value, const char* second,
+                     int second_value, int* out, char* err, size_t errlen) {
+  if (!value || (strcmp(value, first) != 0 && strcmp(value, second) != 0)) {
+    snprintf(err, errlen, "%s: '%s' is not one of %s, %s", option, value ? value : "", first, second);
+    return -1;
+  }
+  *out = strcmp(value, first) == 0 ? first_value : second_value;
+  return 2;
 }
 
 int sortlast_option_hook(const char* o, const char* v, void* user, char* err, size_t errlen) {
@@ -86,12 +102,12 @@ int sortlast_option_hook(const char* o, const char* v, void* user, char* err, si
   } else if (strcmp(o, "--poll-every") == 0) {
     used = hook_int(o, v, 1, 1000000000L, &so->poll_every, err, errlen);
   } else if (strcmp(o, "--bs-exchange") == 0) {
-    if (!v || (strcmp(v, "ordered") != 0 && strcmp(v, "both") != 0)) {
-      snprintf(err, errlen, "--bs-exchange: '%s' is not one of ordered, both", v ? v : "");
-      return -1;
-    }
-    so->bs_exchange = strcmp(v, "both") == 0 ? BS_EXCHANGE_BOTH : BS_EXCHANGE_ORDERED;
-    used = 2;
+    used = hook_pair(o, v, "ordered", BS_EXCHANGE_ORDERED, "both", BS_EXCHANGE_BOTH, &so->bs_exchange, err, errlen);
+  } else if (strcmp(o, "--sync-after-render") == 0) {
+    so->sync_after_render = 1;
+    used = 1;
+  } else if (strcmp(o, "--ppb-boxes") == 0) {
+    used = hook_pair(o, v, "scan", PPB_BOXES_SCAN, "list", PPB_BOXES_LIST, &so->ppb_boxes, err, errlen);
   } else if (strcmp(o, "--report") == 0) {
     used = hook_text(o, v, so->report, sizeof so->report, err, errlen);
   } else if (strcmp(o, "--dump-subimages") == 0) {

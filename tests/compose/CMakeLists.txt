@@ -179,15 +179,23 @@ if(TARGET delta_sortlast)
                      COMMAND ${SORTLAST} --scene ${COMPOSE_TEST_DIR}/data/three.nff --scheme dpfsl --check --frames 2 --quiet)
   delta_add_mpi_test(NAME compose.check.empty_frame NP 4 TIMEOUT 120
                      COMMAND ${SORTLAST} --scene ${COMPOSE_TEST_DIR}/data/backfacing.nff --scheme ppb --check --frames 2 --quiet)
-  # The pre-processing of PPB, DPF and DPFL takes the rasteriser's list of the pixels it drew,
-  # not the screen (none scanned, every active pixel queued; docs/COMPOSITION.md), 2 ranks.
-  foreach(scheme ppb dpf dpfl)
-    set(report ${CMAKE_CURRENT_BINARY_DIR}/active_list_${scheme}.json)
-    add_test(NAME compose.check.active_list.${scheme}
-             COMMAND ${CMAKE_COMMAND} -DREPORT=${report} -DSCREEN=16384
-                     "-DCMD=${DELTA_MPIEXEC};${DELTA_MPIRUN_FLAGS};-np;2;${SORTLAST};--scene;teapot;--scheme;${scheme};--res;128;--frames;2;--check;--quiet;--report;${report}"
+  # The pre-processing of DPF and DPFL, and of PPB with --ppb-boxes list, takes the rasteriser's
+  # list of the pixels it drew, not the screen (none scanned, every active pixel queued;
+  # docs/COMPOSITION.md), 2 ranks; PPB's default (the paper's) is one pass over the screen.
+  foreach(run "dpf;dpf;" "dpfl;dpfl;" "ppb;ppb;--ppb-boxes;list" "ppb.scan;ppb;")
+    list(GET run 0 name)
+    list(GET run 1 scheme)
+    list(SUBLIST run 2 -1 extra)
+    set(mode list)
+    if(name STREQUAL "ppb.scan")
+      set(mode scan)
+    endif()
+    set(report ${CMAKE_CURRENT_BINARY_DIR}/active_list_${name}.json)
+    add_test(NAME compose.check.active_list.${name}
+             COMMAND ${CMAKE_COMMAND} -DREPORT=${report} -DSCREEN=16384 -DMODE=${mode}
+                     "-DCMD=${DELTA_MPIEXEC};${DELTA_MPIRUN_FLAGS};-np;2;${SORTLAST};--scene;teapot;--scheme;${scheme};${extra};--res;128;--frames;2;--check;--quiet;--report;${report}"
                      -P ${COMPOSE_TEST_DIR}/active_list_report.cmake)
-    set_tests_properties(compose.check.active_list.${scheme} PROPERTIES TIMEOUT 120 LABELS mpi PROCESSORS 2)
+    set_tests_properties(compose.check.active_list.${name} PROPERTIES TIMEOUT 120 LABELS mpi PROCESSORS 2)
   endforeach()
   # The clear of a tracked Z-buffer (what was drawn and what the composition wrote) leaves it as
   # a full clear would: --check fails a frame on any pixel the clear left, and on any picture

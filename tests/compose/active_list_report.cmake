@@ -4,7 +4,9 @@
 # pixels_queued the frame's active pixels (which --check makes sure are the pixels the renderer
 # drew: the driver counts them apart); some node must have drawn something; and the clear of
 # frame 2 resets fewer pixels than the screen (what frame 1 drew and composed) but not none.
-#   cmake -DCMD="mpirun;...;--report;r.json" -DREPORT=r.json -DSCREEN=16384 -P active_list_report.cmake
+# With -DMODE=scan (PPB's --ppb-boxes scan, the paper's) the pre-processing is one pass over the
+# screen instead: pixels_scanned is SCREEN and nothing is queued.
+#   cmake -DCMD="mpirun;...;--report;r.json" -DREPORT=r.json -DSCREEN=16384 [-DMODE=scan] -P active_list_report.cmake
 execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT rc EQUAL 0)
@@ -25,11 +27,17 @@ foreach(f RANGE ${last_frame})
       string(JSON ${key} GET "${json}" frames ${f} nodes ${n} ${key})
     endforeach()
     message("frame ${f} node ${n}: active ${active_pixels}, scanned ${pixels_scanned}, queued ${pixels_queued}, cleared ${pixels_cleared}")
-    if(NOT pixels_scanned EQUAL 0)
-      message(FATAL_ERROR "frame ${f} node ${n}: ${pixels_scanned} pixels scanned before composition")
-    endif()
-    if(NOT pixels_queued EQUAL active_pixels)
-      message(FATAL_ERROR "frame ${f} node ${n}: ${pixels_queued} pixels queued of ${active_pixels} active")
+    if(MODE STREQUAL "scan")
+      if(NOT pixels_scanned EQUAL SCREEN OR NOT pixels_queued EQUAL 0)
+        message(FATAL_ERROR "frame ${f} node ${n}: ${pixels_scanned} pixels scanned of ${SCREEN}, ${pixels_queued} queued; a scan looks at every pixel and queues none")
+      endif()
+    else()
+      if(NOT pixels_scanned EQUAL 0)
+        message(FATAL_ERROR "frame ${f} node ${n}: ${pixels_scanned} pixels scanned before composition")
+      endif()
+      if(NOT pixels_queued EQUAL active_pixels)
+        message(FATAL_ERROR "frame ${f} node ${n}: ${pixels_queued} pixels queued of ${active_pixels} active")
+      endif()
     endif()
     math(EXPR drawn "${drawn} + ${active_pixels}")
     if(f EQUAL 1 AND (pixels_cleared EQUAL 0 OR NOT pixels_cleared LESS SCREEN))
