@@ -46,10 +46,10 @@ void compose_frame_listed(ComposeContext* ctx, pixel_t* zbuf, const uint32_t* ac
     compose_ppb_prepare(ctx, zbuf, ctx->opt.ppb_boxes == PPB_BOXES_SCAN ? NULL : active, count);
   if (ctx->opt.scheme == SCHEME_DPF || ctx->opt.scheme == SCHEME_DPFL) compose_dpf_prepare(ctx, zbuf, active, count);
   compose_charge(ctx); /* the pre-processing is Rend's (§5) */
-  if (ctx->opt.sync_prepared && !compose_scheme_overlaps_rendering(ctx->opt.scheme)) gsync();
+  const int overlaps = compose_scheme_overlaps_rendering(ctx->opt.scheme);
+  if (ctx->opt.sync_prepared && !overlaps) gsync();
   *prepared_at = dclock();
-  if (ctx->cost_hook && !compose_scheme_overlaps_rendering(ctx->opt.scheme))
-    ctx->cost_hook(ctx->cost_user, COMPOSE_COST_PREPARED);
+  if (ctx->cost_hook && !overlaps) ctx->cost_hook(ctx->cost_user, COMPOSE_COST_PREPARED);
   switch (ctx->opt.scheme) {
     case SCHEME_BS: compose_bs(ctx, zbuf); break;
     case SCHEME_PP: compose_pp(ctx, zbuf); break;

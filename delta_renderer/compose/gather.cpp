@@ -105,14 +105,10 @@ static void send_message(GatherContext* g, long type, int64_t bytes, long to) {
 static void receive_part(GatherContext* g, uint8_t* image, long type, const RunSet* s, const PixelRun* runs,
                          long from) {
   const long bytes = (long)(s->pixels * RGB_BYTES);
-  if (s->count == 1) { /* one run: straight into its place */
-    crecv(type, image + (size_t)RGB_BYTES * runs[0].begin, bytes);
-    portion_msg_check(type, infocount(), infonode(), bytes, from);
-    return;
-  }
-  crecv(type, g->scratch, bytes);
+  const int one_run = s->count == 1; /* straight into its place */
+  crecv(type, one_run ? image + (size_t)RGB_BYTES * runs[0].begin : g->scratch, bytes);
   portion_msg_check(type, infocount(), infonode(), bytes, from);
-  copy_runs(image, runs, s->count, g->scratch, 1);
+  if (!one_run) copy_runs(image, runs, s->count, g->scratch, 1);
 }
 
 /* GATHER_RUNS: the drawn pixels of a part into g->scratch as a message; returns its bytes. The
@@ -239,8 +235,7 @@ static void receive_runs(GatherContext* g, uint8_t* image, long type, const RunS
   place_packed(&cur, image, filled, s->pixels - filled, NULL, blank);
 }
 
-/* One part from node `from` into the picture, by the way the gather was set up (the runs' part
- * starts as the background). */
+/* One part from node `from` into the picture, by the way the gather was set up. */
 static void take_part(GatherContext* g, uint8_t* image, long type, const RunSet* s, const PixelRun* runs, long from,
                       const uint8_t background[3]) {
   if (g->collect == GATHER_RUNS) {
