@@ -9,7 +9,8 @@
  * first, as DPF's and PPB's nodes do), whose clear resets only the listed pixels. The clear is
  * not timed either way. --chunk N renders each frame in calls of N triangles, as DPFS's first loop
  * does between its checks for messages (§4.7); --sink gives the renderer a PixelSink for every
- * other scanline (DPFSL's remote pixels on two nodes), whose emit only stores the fragment:
+ * other scanline (DPFSL's remote pixels on two nodes, with its table of whole rows), whose take
+ * only copies the staged fragments into a ring:
  * what DPFS's rendering costs beyond the renderer's own, without the message layer.
  * Each scene runs in its own child process, so its peak resident memory is its own. Each of the
  * R repeats renders all 20 frames twice: once in full, once with geometry only; the best repeat
@@ -34,18 +35,20 @@ static double now(void) {
   return ts.tv_sec + ts.tv_nsec * 1e-9;
 }
 
-/* --sink: the fragments emitted, kept in a ring (their values are not looked at) */
+/* --sink: the fragments emitted, copied into a ring (their values are not looked at) */
 struct BenchSink {
   PixelSink sink;
   uint32_t at[4096];
   pixel_t key[4096];
   unsigned count;
 };
-static void bench_emit(PixelSink* sink, uint32_t index, pixel_t key) {
+static void bench_take(PixelSink* sink, const uint32_t* index, const pixel_t* key, int n) {
   BenchSink* b = (BenchSink*)sink->user;
-  b->at[b->count & 4095u] = index;
-  b->key[b->count & 4095u] = key;
-  b->count++;
+  for (int k = 0; k < n; k++) {
+    b->at[b->count & 4095u] = index[k];
+    b->key[b->count & 4095u] = key[k];
+    b->count++;
+  }
 }
 
 static long g_chunk = 0;   /* --chunk */
@@ -117,9 +120,10 @@ static int bench_scene(const char* name, int res, int repeat, int subpixel, int 
       return 1;
     }
     for (long t = 0; t < (long)res * res; t++) remote[t] = (uint8_t)((t / res) & 1);
-    bench_sink.sink.remote_mask = remote;
-    bench_sink.sink.emit = bench_emit;
-    bench_sink.sink.user = &bench_sink;
+    static uint8_t remote_rows[RENDER_MAX_RES];
+    pixel_sink_rows(remote, res, res, remote_rows);
+    pixel_sink_init(&bench_sink.sink, remote, bench_take, &bench_sink);
+    bench_sink.sink.remote_rows = remote_rows; /* whole rows, as DPFSL's */
     g_sink = &bench_sink.sink;
   }
   const int frames = 20;

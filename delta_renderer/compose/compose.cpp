@@ -236,6 +236,22 @@ static int init_dpfs_buffers(ComposeContext* ctx) {
   }
   for (int k = 0; k < 2; k++)
     if (pmb_alloc_layout(&ctx->msg_recv[k], opt->buffer_bytes, opt->pixel_layout) != 0) return -1;
+  /* DPFSL's scanlines are whole rows: their owner from a table of rows, not of pixels (a 4-byte
+   * load per forwarded fragment from a table the size of the screen missed the cache often).
+   * (t * magic) >> 40 is t's row exactly while t * error < 2^40 / width for every t < width *
+   * height (any screen up to 8192 x 8192); a larger one looks each owner up per pixel. */
+  const uint64_t w = (uint64_t)opt->width, h = (uint64_t)opt->height;
+  if ((double)w * (double)w * (double)h >= 1099511627776.0 || h >= ((uint64_t)1 << 23)) return 0;
+  ctx->dpfs_row_owner = (int32_t*)malloc(sizeof(int32_t) * (size_t)opt->height);
+  if (!ctx->dpfs_row_owner) return -1;
+  for (int y = 0; y < opt->height; y++) {
+    const int32_t* o = ctx->map.owner + (int64_t)y * opt->width;
+    int32_t row_owner = o[0];
+    for (int x = 1; x < opt->width; x++)
+      if (o[x] != row_owner) row_owner = -1;
+    ctx->dpfs_row_owner[y] = row_owner;
+  }
+  ctx->dpfs_row_magic = ((uint64_t)1 << 40) / w + 1;
   return 0;
 }
 
@@ -319,6 +335,7 @@ void compose_free(ComposeContext* ctx) {
   free(ctx->dpfs_out_b);
   free(ctx->dpfs_route);
   free(ctx->dpfs_route_phase);
+  free(ctx->dpfs_row_owner);
   free(ctx->node_row);
   free(ctx->node_col);
   free(ctx->remote_mask);

@@ -221,6 +221,8 @@ struct ComposeContext {
   DpfsOutBuffer* dpfs_out_b;    /* DPFS: cols - 1 B-type buffers, indexed by mesh column */
   DpfsOutBuffer** dpfs_route;   /* DPFS: per node, the buffer its pixels go into (NULL: this one) */
   uint8_t* dpfs_route_phase;    /* DPFS: per node, 0 (A-type, y) or 1 (B-type, x) */
+  int32_t* dpfs_row_owner;      /* DPFS: per row, the owner of all its pixels, or -1 (mixed) */
+  uint64_t dpfs_row_magic;      /* DPFS: row of pixel t = (t * magic) >> 40, without a division */
   int dpfs_in_flight;           /* DPFS: sends not yet reaped, all destinations */
   DpfsFrameState dpfs;          /* DPFS: this frame's receives */
   int32_t* node_row;            /* per node, its mesh row and column (no division per pixel) */
@@ -311,6 +313,15 @@ typedef void (*ComposeRenderChunk)(void* user, int64_t first, int64_t count, pix
 void compose_dpfs_frame(ComposeContext* ctx, pixel_t* zbuf, int64_t num_items,
                         ComposeRenderChunk render_chunk, void* user, double* render_seconds);
 void compose_dpfs_emit(ComposeContext* ctx, uint32_t pixel_index, pixel_t key);
+/* DPFS: the final owner of pixel t, from ctx->dpfs_row_owner (with ctx->dpfs_row_magic) where
+ * the row has one owner and the table exists, else from the map (ctx->map.owner). */
+static inline int compose_dpfs_owner_of(const int32_t* row_owner, uint64_t row_magic, const int32_t* owner,
+                                        uint32_t t) {
+  const int o = row_owner ? row_owner[((uint64_t)t * row_magic) >> 40] : -1;
+  return o >= 0 ? o : owner[t];
+}
+/* The same for count fragments in the order drawn (a PixelSink's take). */
+void compose_dpfs_emit_many(ComposeContext* ctx, const uint32_t* pixel_index, const pixel_t* key, int count);
 /* COMPOSE_POLL_AUTO: the n of the next frame from this one's figures (this frame's n, its items,
  * the seconds of rendering, and of the num_empty checks that found nothing), so that those checks
  * cost COMPOSE_POLL_AUTO_SHARE of the rendering: an empty check's mean time over (the share x the

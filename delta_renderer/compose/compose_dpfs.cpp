@@ -122,22 +122,39 @@ static void dpfs_take(ComposeContext* ctx, int kind) {
   else ctx->dpfs.rmid[kind] = -1;
 }
 
-void compose_dpfs_emit(ComposeContext* ctx, uint32_t t, pixel_t key) {
-  const int owner = ctx->map.owner[t];
+/* The counts of n queued pixels, added before a buffer leaves (so the simulated machines charge
+ * what filled it, as when each pixel was counted on its own). */
+static void dpfs_count_queued(ComposeContext* ctx, int64_t n) {
   ComposeCounters* c = &ctx->counters;
-  c->active_pixels++;
-  c->pixels_queued++; /* into its owner's buffer as it is drawn, as DPF's queues (§4.5) */
-  DpfsOutBuffer* o = ctx->dpfs_route[owner];
-  PixelMsgBuffer* b = &o->buf[o->fill];
-  if (b->layout == PIXEL_WIRE_F32) {
-    c->bytes_packed += (int64_t)sizeof(QueuedPixel);
+  c->active_pixels += n;
+  c->pixels_queued += n; /* into its owner's buffer as it is drawn, as DPF's queues (§4.5) */
+  if (ctx->opt.pixel_layout == PIXEL_WIRE_F32) {
+    c->bytes_packed += n * (int64_t)sizeof(QueuedPixel);
   } else {
-    c->bytes_packed += b->pixel_bytes;
-    c->pixels_converted++;
+    c->bytes_packed += n * pixel_wire_bytes(ctx->opt.pixel_layout);
+    c->pixels_converted += n;
   }
-  pmb_append(b, t, key);
-  if (pmb_full(&o->buf[o->fill])) dpfs_send(ctx, o, ctx->dpfs_route_phase[owner], 0);
 }
+
+void compose_dpfs_emit_many(ComposeContext* ctx, const uint32_t* at, const pixel_t* key, int count) {
+  const int32_t *owner = ctx->map.owner, *row_owner = ctx->dpfs_row_owner;
+  const uint64_t magic = ctx->dpfs_row_magic;
+  int counted = 0;
+  for (int k = 0; k < count; k++) {
+    const int o_node = compose_dpfs_owner_of(row_owner, magic, owner, at[k]);
+    DpfsOutBuffer* o = ctx->dpfs_route[o_node];
+    PixelMsgBuffer* b = &o->buf[o->fill];
+    pmb_append(b, at[k], key[k]);
+    if (pmb_full(b)) {
+      dpfs_count_queued(ctx, k + 1 - counted);
+      counted = k + 1;
+      dpfs_send(ctx, o, ctx->dpfs_route_phase[o_node], 0);
+    }
+  }
+  dpfs_count_queued(ctx, count - counted);
+}
+
+void compose_dpfs_emit(ComposeContext* ctx, uint32_t t, pixel_t key) { compose_dpfs_emit_many(ctx, &t, &key, 1); }
 
 int64_t compose_poll_auto_next(int64_t n, int64_t num_items, double rendering, double empty_checks,
                                int64_t num_empty) {

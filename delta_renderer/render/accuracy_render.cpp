@@ -248,7 +248,10 @@ static void scan(AccContext* ctx, const AccTri* t, const double normal[3], const
           zb->pixels[index] = k;
           ctx->stats->fragments_written++;
           if (tg->sink && tg->sink->remote_mask[index]) {
-            tg->sink->emit(tg->sink, (uint32_t)index, k);
+            /* at once: this renderer counts as it draws, so a later hand-over would find the
+             * counts of fragments drawn after this one (the simulated clocks charge them) */
+            pixel_sink_put(tg->sink, (uint32_t)index, k);
+            pixel_sink_flush(tg->sink);
             ctx->stats->fragments_emitted++;
           }
         }

@@ -155,7 +155,7 @@ static inline __attribute__((always_inline)) void raster_fragment(
   const float z = t->z[0] * b0 + t->z[1] * b1 + t->z[2] * b2;
   uint32_t zbits;
   memcpy(&zbits, &z, sizeof zbits);
-  const size_t index = (size_t)(zbuf->height - 1 - j) * zbuf->width + i;
+  const size_t row = (size_t)(zbuf->height - 1 - j), index = row * zbuf->width + i;
   pixel_t* pixel = zbuf->pixels + index;
   /* 0 <= z < 1 (a negative z has the sign bit and fails too), and not behind the pixel: the
    * colour is worked out only for a fragment that can win */
@@ -171,8 +171,8 @@ static inline __attribute__((always_inline)) void raster_fragment(
       }
       *pixel = key;
       (*written)++;
-      if (with_sink && sink->remote_mask[index]) {
-        sink->emit(sink, (uint32_t)index, key);
+      if (with_sink && pixel_sink_remote(sink, index, row)) {
+        pixel_sink_put(sink, (uint32_t)index, key);
         (*emitted)++;
       }
     }

@@ -10,7 +10,8 @@
  *   - render_triangles() runs steps 1-7 on a range of triangles; it keeps no state between calls
  *     beyond the Z-buffer and the statistics, so DPFS/DPFSL may call it every n = 30 triangles;
  *   - an optional PixelSink sees every fragment that wins the local depth test at a pixel whose
- *     remote_mask byte is non-zero (DPFS forwards those at once); NULL costs nothing.
+ *     remote_mask byte is non-zero (DPFS forwards those at once), in the order drawn, by the
+ *     time render_triangles returns; NULL costs nothing.
  *
  * Pixel layout: pixels[row * width + column], row 0 is the TOP row of the picture (as in the PNG),
  * column 0 the left. Internally rasterisation is in OpenGL window coordinates (y up), so window
@@ -169,11 +170,58 @@ int frame_setup(const Scene* scene, int frame, int num_frames, const RenderSetti
                 FrameSetup* setup, char* err, size_t errlen);
 
 /* ---- fragments for remote owners (DPFS / DPFSL) ---- */
+/* The renderer stages the fragments it forwards and hands them over PIXEL_SINK_STAGE at a time,
+ * in the order drawn, and the rest before render_triangles returns: an indirect call per
+ * fragment, and the compositor's counters kept per fragment, cost more than the forwarding's
+ * stores (render_bench --sink). */
+#define PIXEL_SINK_STAGE 256
+#define PIXEL_SINK_ROW_MIXED 2 /* remote_rows: this row has both; remote_mask decides */
 struct PixelSink {
   const uint8_t* remote_mask; /* width*height bytes, same layout as ZBuffer::pixels */
-  void (*emit)(PixelSink* sink, uint32_t pixel_index, pixel_t key);
+  /* count staged fragments, pixel indices and keys in the order drawn */
+  void (*take)(PixelSink* sink, const uint32_t* pixel_index, const pixel_t* key, int count);
   void* user;
+  /* optional, height bytes (row 0 the top, as ZBuffer::pixels): 0 no pixel of the row is remote,
+   * 1 all are, PIXEL_SINK_ROW_MIXED remote_mask says. Interleaved scanlines (DPFSL) are whole
+   * rows, so no fragment there reads the width*height mask (pixel_sink_rows). */
+  const uint8_t* remote_rows;
+  int staged;
+  uint32_t stage_index[PIXEL_SINK_STAGE];
+  pixel_t stage_key[PIXEL_SINK_STAGE];
 };
+
+/* A sink with nothing staged and no row table (set remote_rows after, if wanted). */
+static inline void pixel_sink_init(PixelSink* sink, const uint8_t* remote_mask,
+                                   void (*take)(PixelSink*, const uint32_t*, const pixel_t*, int), void* user) {
+  sink->remote_mask = remote_mask;
+  sink->take = take;
+  sink->user = user;
+  sink->remote_rows = 0;
+  sink->staged = 0;
+}
+/* remote_rows of a remote_mask: rows[height] from mask[width * height] */
+void pixel_sink_rows(const uint8_t* mask, int width, int height, uint8_t* rows);
+
+static inline int pixel_sink_remote(const PixelSink* sink, size_t index, size_t row) {
+  if (sink->remote_rows) {
+    const uint8_t r = sink->remote_rows[row];
+    if (r != PIXEL_SINK_ROW_MIXED) return r;
+  }
+  return sink->remote_mask[index];
+}
+static inline void pixel_sink_flush(PixelSink* sink) {
+  if (sink->staged) {
+    sink->take(sink, sink->stage_index, sink->stage_key, sink->staged);
+    sink->staged = 0;
+  }
+}
+static inline void pixel_sink_put(PixelSink* sink, uint32_t index, pixel_t key) {
+  const int n = sink->staged;
+  sink->stage_index[n] = index;
+  sink->stage_key[n] = key;
+  sink->staged = n + 1;
+  if (n + 1 == PIXEL_SINK_STAGE) pixel_sink_flush(sink);
+}
 
 /* ---- per-frame statistics ---- */
 struct RenderStats {

@@ -457,6 +457,9 @@ RENDER_INLINE void render_loop(const FrameSetup* setup, const Triangle* tris, lo
       n.area_fixed = 0;
     }
   }
+  /* what is staged goes before the counts: a buffer it fills leaves with the chunk's rendering
+   * not yet counted, as when each fragment went at once (the simulated clocks charge so) */
+  if (with_sink) pixel_sink_flush(sink);
   add_counts(&n, count, &s);
   render_stats_add(stats, &s);
 }
@@ -476,7 +479,7 @@ void render_triangles(const FrameSetup* setup, const Triangle* tris, long count,
   if (count <= 0) return;
   if (setup->render_fn) {
     /* trades chosen by the user (RenderSettings::render_fn): the configurable renderer draws */
-    setup->render_fn(setup, tris, count, zbuf, sink, stats);
+    setup->render_fn(setup, tris, count, zbuf, sink, stats); /* which hands over what it staged */
     return;
   }
   /* one instantiation per (sink, list); the two without a list are inlined here as they were
@@ -490,5 +493,17 @@ void render_triangles(const FrameSetup* setup, const Triangle* tris, long count,
     render_loop(setup, tris, count, zbuf, sink, stats, 1, 0);
   } else {
     render_loop(setup, tris, count, zbuf, 0, stats, 0, 0);
+  }
+}
+
+void pixel_sink_rows(const uint8_t* mask, int width, int height, uint8_t* rows) {
+  for (int y = 0; y < height; y++) {
+    const uint8_t* m = mask + (size_t)y * width;
+    int any = 0, all = 1;
+    for (int x = 0; x < width; x++) {
+      any |= m[x] != 0;
+      all &= m[x] != 0;
+    }
+    rows[y] = all ? 1 : any ? PIXEL_SINK_ROW_MIXED : 0;
   }
 }

@@ -33,8 +33,8 @@ struct DpfsRenderUser {
   RenderStats* stats;
 };
 
-static void emit_to_compose(PixelSink* sink, uint32_t index, pixel_t key) {
-  compose_dpfs_emit((ComposeContext*)sink->user, index, key);
+static void emit_to_compose(PixelSink* sink, const uint32_t* index, const pixel_t* key, int count) {
+  compose_dpfs_emit_many((ComposeContext*)sink->user, index, key, count);
 }
 
 static void render_chunk(void* user, int64_t first, int64_t count, pixel_t*) {
@@ -93,6 +93,7 @@ struct SortlastRun {
   ZBuffer zbuf, aux;           /* aux: --dump-subimages' and --check's own renders */
   GatherContext gather;
   uint8_t* picture;            /* node 0 with --png: the frame's picture */
+  uint8_t remote_rows[RENDER_MAX_RES]; /* DPFS/DPFSL: ctx.remote_mask's rows (PixelSink) */
   uint8_t* reference;          /* node 0 with --check: the one-node render's picture */
   int want_report;
   NodeFrameRecord* records;    /* node 0: every node's, frame-major (collect_records) */
@@ -152,6 +153,8 @@ static int run_plan(SortlastRun* r) {
     if (r->me == 0) fprintf(stderr, "%s: %s\n", r->program, r->err);
     return 2;
   }
+  if (compose_scheme_overlaps_rendering(so->scheme))
+    pixel_sink_rows(r->ctx.remote_mask, copt.width, copt.height, r->remote_rows);
   r->first = ropts->frame_only ? ropts->frame_only : 1;
   r->last = ropts->frame_only ? ropts->frame_only : ropts->frames;
   r->frames = r->last - r->first + 1;
@@ -283,9 +286,8 @@ static int64_t frame_render_compose(SortlastRun* r, RenderStats* stats, double t
     u.setup = &r->setup;
     u.tris = r->local.tris;
     u.zbuf = &r->zbuf;
-    u.sink.remote_mask = ctx->remote_mask;
-    u.sink.emit = emit_to_compose;
-    u.sink.user = ctx;
+    pixel_sink_init(&u.sink, ctx->remote_mask, emit_to_compose, ctx);
+    u.sink.remote_rows = r->remote_rows;
     u.stats = stats;
     compose_counters_clear(&ctx->counters);
     double rendering, started = dclock();

@@ -375,9 +375,12 @@ static void test_reference(void) {
     last[i] = PIXEL_EMPTY;
   }
   struct Last {
-    static void emit(PixelSink* sink, uint32_t index, pixel_t key) { ((pixel_t*)sink->user)[index] = key; }
+    static void emit(PixelSink* sink, const uint32_t* index, const pixel_t* key, int n) {
+      for (int k = 0; k < n; k++) ((pixel_t*)sink->user)[index[k]] = key[k];
+    }
   };
-  PixelSink sink = {remote, Last::emit, last};
+  PixelSink sink;
+  pixel_sink_init(&sink, remote, Last::emit, last);
   zbuf_clear(&zbuf);
   RenderStats sst;
   render_stats_clear(&sst);

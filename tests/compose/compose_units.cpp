@@ -252,6 +252,45 @@ static void test_schemes(void) {
   CHECK(compose_init(&ctx, &o, 1, 0, err, sizeof err) == 0 && ctx.dpfs.auto_every == COMPOSE_DEFAULT_POLL_EVERY,
         "poll-every auto refused, or not started at the paper's 30: %s", err);
   compose_free(&ctx);
+  /* DPFS's owner of a forwarded fragment: the row table (a multiply for the division) gives the
+   * map's owner at every pixel, on odd and power-of-two widths, whole rows (DPFSL) and mixed ones
+   * (DPFS on a mesh of two columns); beyond its exact range there is no table */
+  {
+    const int sizes[][2] = {{64, 64}, {333, 97}, {512, 512}, {1000, 3}, {2048, 2048}, {8191, 16}, {1 << 20, 1}};
+    for (unsigned k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+      for (int scheme = SCHEME_DPFS; scheme <= SCHEME_DPFSL; scheme++) {
+        compose_options_default(&o);
+        o.scheme = scheme;
+        o.width = sizes[k][0];
+        o.height = sizes[k][1];
+        o.rows = 2;
+        o.cols = 2;
+        const int nodes = o.height >= 2 ? 4 : 2;
+        if (nodes == 2) o.rows = 1;
+        CHECK(compose_init(&ctx, &o, nodes, nodes - 1, err, sizeof err) == 0, "%s %d x %d: %s",
+              compose_scheme_name(scheme), o.width, o.height, err);
+        const int64_t z = (int64_t)o.width * o.height;
+        const int want_table = (double)o.width * o.width * o.height < 1099511627776.0;
+        CHECK((ctx.dpfs_row_owner != NULL) == want_table, "%s %d x %d: row table %s", compose_scheme_name(scheme),
+              o.width, o.height, ctx.dpfs_row_owner ? "beyond its exact range" : "missing");
+        int64_t wrong = 0, whole = 0, table_wrong = 0;
+        for (int64_t t = 0; t < z; t++)
+          wrong += compose_dpfs_owner_of(ctx.dpfs_row_owner, ctx.dpfs_row_magic, ctx.map.owner, (uint32_t)t) !=
+                   ctx.map.owner[t];
+        for (int y = 0; ctx.dpfs_row_owner && y < o.height; y++) {
+          int one = 1;
+          for (int x = 1; x < o.width; x++) one &= ctx.map.owner[(int64_t)y * o.width + x] == ctx.map.owner[(int64_t)y * o.width];
+          whole += one;
+          table_wrong += one ? ctx.dpfs_row_owner[y] != ctx.map.owner[(int64_t)y * o.width] : ctx.dpfs_row_owner[y] != -1;
+        }
+        CHECK(wrong == 0 && table_wrong == 0, "%s %d x %d: %lld pixels' owners wrong, %lld rows of the table",
+              compose_scheme_name(scheme), o.width, o.height, (long long)wrong, (long long)table_wrong);
+        if (o.width == 512 && scheme == SCHEME_DPFSL) /* the benchmark's screen: every scanline one node's */
+          CHECK(whole == o.height, "DPFSL %d x %d: %lld of %d rows whole", o.width, o.height, (long long)whole, o.height);
+        compose_free(&ctx);
+      }
+    }
+  }
   /* the auto n: an empty check of 0.3 us against 0.03 us a triangle wants 1,000 triangles between
    * checks (1%); from 30 it gets there within a factor of 8 a frame, and stays */
   const int64_t tris = 80000;

@@ -628,14 +628,21 @@ struct SinkLog {
   std::vector<int> count;
   const uint8_t* mask;
   long bad;
+  long total; /* fragments handed over */
 };
 
-static void sink_emit(PixelSink* sink, uint32_t index, pixel_t key) {
+static void sink_emit(PixelSink* sink, const uint32_t* at, const pixel_t* keys, int n) {
   SinkLog* log = (SinkLog*)sink->user;
-  if (!log->mask[index]) log->bad++;
-  if (log->count[index] > 0 && !(key < log->last[index])) log->bad++; /* must improve */
-  log->last[index] = key;
-  log->count[index]++;
+  if (n <= 0 || n > PIXEL_SINK_STAGE) log->bad++;
+  for (int k = 0; k < n; k++) {
+    const uint32_t index = at[k];
+    const pixel_t key = keys[k];
+    if (!log->mask[index]) log->bad++;
+    if (log->count[index] > 0 && !(key < log->last[index])) log->bad++; /* must improve */
+    log->last[index] = key;
+    log->count[index]++;
+  }
+  log->total += n;
 }
 
 static void test_sink(void) {
@@ -648,8 +655,18 @@ static void test_sink(void) {
   RenderSettings rs;
   render_settings_default(&rs);
   rs.width = rs.height = R;
-  std::vector<uint8_t> mask(R * R);
-  for (int i = 0; i < R * R; i++) mask[i] = ((i / R) / 8 + (i % R) / 8) % 2;
+  /* masks: 8 x 8 blocks (no row table), interleaved rows (DPFSL's, every row whole in the row
+   * table), and the top half interleaved, the bottom blocks (rows whole and mixed) */
+  for (int kind = 0; kind < 3; kind++) {
+  std::vector<uint8_t> mask(R * R), rows(R);
+  for (int i = 0; i < R * R; i++) {
+    const int block = ((i / R) / 8 + (i % R) / 8) % 2, row = (i / R) % 2;
+    mask[i] = (uint8_t)(kind == 0 ? block : kind == 1 ? row : i / R < R / 2 ? row : block);
+  }
+  pixel_sink_rows(mask.data(), R, R, rows.data());
+  int whole = 0;
+  for (int y = 0; y < R; y++) whole += rows[y] != PIXEL_SINK_ROW_MIXED;
+  CHECK(whole == (kind == 0 ? 0 : kind == 1 ? R : R / 2), "mask %d: %d whole rows in the row table", kind, whole);
   for (int frame = 1; frame <= 20; frame += 19) {
     FrameSetup fs;
     CHECK(frame_setup(&s, frame, 20, &rs, &fs, err, sizeof err) == 0, "%s", err);
@@ -664,21 +681,31 @@ static void test_sink(void) {
     log.count.assign(R * R, 0);
     log.mask = mask.data();
     log.bad = 0;
-    PixelSink sink = {mask.data(), sink_emit, &log};
-    for (long t = 0; t < (long)s.num_triangles; t += 30) /* as DPFS: n = 30 per call */
+    log.total = 0;
+    PixelSink sink;
+    pixel_sink_init(&sink, mask.data(), sink_emit, &log);
+    if (kind > 0) sink.remote_rows = rows.data();
+    log.total = 0;
+    for (long t = 0; t < (long)s.num_triangles; t += 30) { /* as DPFS: n = 30 per call */
       render_triangles(&fs, s.tris + t, (long)s.num_triangles - t < 30 ? (long)s.num_triangles - t : 30, &b, &sink, &sb);
-    CHECK(memcmp(a.pixels, b.pixels, sizeof(pixel_t) * R * R) == 0, "frame %d: the sink changed the picture", frame);
-    CHECK(log.bad == 0, "frame %d: %ld bad emits", frame, log.bad);
+      /* every emitted fragment handed over by the time the call returns */
+      CHECK(sink.staged == 0 && log.total == sb.fragments_emitted,
+            "mask %d frame %d: %ld of %lld emits handed over after the call at triangle %ld", kind, frame, log.total,
+            (long long)sb.fragments_emitted, t);
+    }
+    CHECK(memcmp(a.pixels, b.pixels, sizeof(pixel_t) * R * R) == 0, "mask %d frame %d: the sink changed the picture", kind, frame);
+    CHECK(log.bad == 0, "mask %d frame %d: %ld bad emits", kind, frame, log.bad);
     long emits = 0;
     for (int i = 0; i < R * R; i++) {
       emits += log.count[i];
-      if (mask[i]) CHECK(log.last[i] == b.pixels[i], "frame %d: pixel %d's last emit is not its final value", frame, i);
+      if (mask[i]) CHECK(log.last[i] == b.pixels[i], "mask %d frame %d: pixel %d's last emit is not its final value", kind, frame, i);
     }
-    CHECK(emits == sb.fragments_emitted && emits > 0, "frame %d: %ld emits, stats %lld", frame, emits,
+    CHECK(emits == sb.fragments_emitted && emits > 0, "mask %d frame %d: %ld emits, stats %lld", kind, frame, emits,
           (long long)sb.fragments_emitted);
     CHECK(sa.fragments == sb.fragments && sa.fragments_written == sb.fragments_written,
-          "frame %d: counts differ with the sink", frame);
-    printf("sink: frame %d, %ld fragments emitted at masked pixels, same picture\n", frame, emits);
+          "mask %d frame %d: counts differ with the sink", kind, frame);
+    printf("sink: mask %d, frame %d, %ld fragments emitted at masked pixels, same picture\n", kind, frame, emits);
+  }
   }
   zbuf_free(&a);
   zbuf_free(&b);
@@ -728,7 +755,10 @@ static void test_active_list(void) {
           log.count.assign(R * R, 0);
           log.mask = mask.data();
           log.bad = 0;
-          PixelSink sink = {mask.data(), sink_emit, &log};
+          log.total = 0;
+    log.total = 0;
+          PixelSink sink;
+          pixel_sink_init(&sink, mask.data(), sink_emit, &log);
           for (long t = 0; t < (long)s.num_triangles; t += 30)
             render_triangles(&fs, s.tris + t, (long)s.num_triangles - t < 30 ? (long)s.num_triangles - t : 30, &b,
                              with_sink ? &sink : NULL, &sb);
