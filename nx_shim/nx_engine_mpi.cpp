@@ -339,8 +339,23 @@ static void probe_from(int source, int tag, ProbedMessage* m) {
   MPI_Mprobe(source, tag, nx_comm, &m->msg, &m->st);
 }
 
+/* Not MPI_Mrecv: a message above Open MPI's eager limit may need its sender's CPU to finish
+ * arriving, and a blocking receive spins inside Open MPI without yielding (nx_start turns its
+ * mpi_yield_when_idle off when oversubscribed). With the sender on the receiver's core that
+ * spin holds the core for a whole time slice: direct send on 4 ranks over 2 cores took 2.2 ms
+ * a picture in about half the runs instead of 0.9 (docs/COMPOSITION.md, "Against IceT"). So the
+ * receive is started and tested here, yielding as the shim's waits do. */
 static void recv_probed(void* buf, int count, MPI_Datatype type, ProbedMessage* m) {
-  MPI_Mrecv(buf, count, type, &m->msg, MPI_STATUS_IGNORE);
+  MPI_Request req;
+  MPI_Imrecv(buf, count, type, &m->msg, &req);
+  int done = 0;
+  for (long vain = 0;; vain++) {
+    MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+    if (done)
+      return;
+    if (g_idle_yield && vain >= NX_SPIN_POLLS)
+      sched_yield();
+  }
 }
 
 /* Receives one probed MPI message and gives it to its receive, or queues it. */
