@@ -49,8 +49,12 @@ static const char* g_collective_name = "";
 
 /* ---- waiting (docs/NX.md, "Waiting") ----
  * A wait polls. With a core for every node of this host that is the lowest latency. With more
- * nodes than cores, a node that waits must give its core to the node it waits for: after
- * NX_SPIN_POLLS polls in vain it yields at every further poll. Open MPI would yield at every
+ * nodes than cores, a node that waits must give its core to the node it waits for: it yields
+ * at every poll in vain from the NX_SPIN_POLLS-th on. That is the first: a poll costs a few
+ * microseconds (Open MPI's locks and progress), and Linux's sched_yield hands the core over only
+ * once the waiter has had its fair share, so 64 polls before the first yield let a waiter
+ * sharing its core with the node it waited for keep that core for hundreds of microseconds at
+ * each step of a collective (direct send on 4 ranks over 2 cores, docs/NX.md). Open MPI would yield at every
  * empty poll anywhere (mpi_yield_when_idle, its default when oversubscribed), also in DPFS's
  * msgdone polls between triangles, where the node has work of its own: nx_start turns that off
  * unless the user set it (nx_core.cpp). NX_WAIT=spin or yield overrides the choice.
@@ -59,7 +63,7 @@ static const char* g_collective_name = "";
  * with no message arriving, and, once it has found nothing for NX_BACKOFF_AFTER seconds, it
  * sleeps between polls, from NX_SLEEP_FIRST_NS doubling to NX_SLEEP_MAX_NS, so a stalled job
  * does not burn its cores. A message arriving puts the wait back to polling at full speed. */
-#define NX_SPIN_POLLS 64
+#define NX_SPIN_POLLS 1
 #define NX_SLOW_POLLS 1024 /* a power of two */
 #define NX_BACKOFF_AFTER 0.1
 #define NX_SLEEP_FIRST_NS 20000L
