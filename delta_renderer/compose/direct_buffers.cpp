@@ -118,9 +118,12 @@ int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* 
    * message of a band goes straight into the picture. This node's own bands are painted while
    * nothing has come, and a band before anything is composited into it. */
   const int others = ctx->num_nodes - 1, pieces = direct_pieces(ctx->num_nodes), total = others * pieces;
-  int band_left[DIRECT_MAX_PIECES], painted = 0;
+  int band_left[DIRECT_MAX_PIECES], band_touched[DIRECT_MAX_PIECES], painted = 0;
   int64_t bad = -1;
-  for (int p = 0; p < pieces; p++) band_left[p] = others;
+  for (int p = 0; p < pieces; p++) {
+    band_left[p] = others;
+    band_touched[p] = 0; /* no message composited into the band yet: its zbuf rows are empty */
+  }
   for (int n = 1; n < ctx->num_nodes; n++) ctx->span_slot[n] = 0; /* the band expected next */
   long rmid[2] = {-1, -1};
   for (int k = 0; k < 2 && k < total; k++) rmid[k] = irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity);
@@ -146,11 +149,12 @@ int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* 
     } else {
       c->pixels_composed += span_check(msg, got, begin, end, from, MSG_DIRECT);
       if (last) {
-        span_composite_final(zbuf, msg, depth, rgba, background, picture);
+        span_composite_final(zbuf, msg, depth, rgba, background, picture, !band_touched[p]);
       } else {
-        span_composite_buffers(zbuf, msg, depth, rgba);
+        span_composite_buffers(zbuf, msg, depth, rgba, !band_touched[p]);
         hold_runs(ctx, msg, from);
       }
+      band_touched[p] = 1;
     }
     c->messages_received[0]++;
     c->bytes_unpacked += got;

@@ -122,52 +122,75 @@ int64_t span_composite(pixel_t* zbuf, const unsigned char* msg) {
   return h.pixels;
 }
 
-/* Pixel t's minimum of what zbuf holds, this node's own key (from its buffers) and the received
- * key at key_bytes: direct send's composition of a pixel. */
-static inline pixel_t min_with_own(const pixel_t* zbuf, int64_t t, const float* depth, const uint8_t* rgba,
-                                   const unsigned char* key_bytes) {
+/* Pixel t's minimum of this node's own key (from its buffers) and the received key at key_bytes. */
+static inline pixel_t min_with_own(int64_t t, const float* depth, const uint8_t* rgba, const unsigned char* key_bytes) {
   uint32_t drawn, bad;
   const pixel_t own = key_at(depth, rgba, t, &bad, &drawn);
   pixel_t key;
   memcpy(&key, key_bytes, 8);
-  return pixel_min(pixel_min(zbuf[t], own), key);
+  return pixel_min(own, key);
 }
 
-int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba) {
+/* One run of a message into zbuf. fresh (a constant where inlined): nothing has landed in the
+ * run's pixels yet, so zbuf there is empty and is not read. */
+static inline void buffers_run(pixel_t* zbuf, SpanRun r, const unsigned char* keys, const float* depth,
+                               const uint8_t* rgba, const int fresh) {
+  for (uint32_t i = 0; i < r.length; i++) {
+    const int64_t t = (int64_t)r.start + i;
+    const pixel_t now = min_with_own(t, depth, rgba, keys + 8 * (size_t)i);
+    zbuf[t] = fresh ? now : pixel_min(now, zbuf[t]);
+  }
+}
+
+int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba,
+                               int fresh) {
   SpanHeader h;
   const unsigned char* keys;
   const SpanRun* runs = span_parts(msg, &h, &keys);
   for (uint32_t k = 0; k < h.spans; k++) {
     SpanRun r;
     memcpy(&r, runs + k, sizeof r);
-    for (uint32_t i = 0; i < r.length; i++) {
-      const int64_t t = (int64_t)r.start + i;
-      zbuf[t] = min_with_own(zbuf, t, depth, rgba, keys + 8 * (size_t)i);
-    }
+    if (fresh)
+      buffers_run(zbuf, r, keys, depth, rgba, 1);
+    else
+      buffers_run(zbuf, r, keys, depth, rgba, 0);
     keys += 8 * (size_t)r.length;
   }
   return h.pixels;
 }
 
+/* One run of the last message into the picture, its place in zbuf emptied; fresh as for
+ * buffers_run: zbuf neither read nor written. Four bytes a pixel go into the picture, the fourth
+ * overwritten by the next pixel's; three for the run's last. */
+static inline void final_run(pixel_t* zbuf, SpanRun r, const unsigned char* keys, const float* depth,
+                             const uint8_t* rgba, uint32_t bg, uint8_t* picture, const int fresh) {
+  uint32_t colour = 0;
+  for (uint32_t i = 0; i < r.length; i++) {
+    const int64_t t = (int64_t)r.start + i;
+    pixel_t now = min_with_own(t, depth, rgba, keys + 8 * (size_t)i);
+    if (!fresh) {
+      now = pixel_min(now, zbuf[t]);
+      zbuf[t] = PIXEL_EMPTY;
+    }
+    colour = now == PIXEL_EMPTY ? bg : (uint32_t)now;
+    if (i + 1 < r.length) memcpy(picture + 3 * (size_t)t, &colour, 4);
+  }
+  memcpy(picture + 3 * ((size_t)r.start + r.length - 1), &colour, 3);
+}
+
 int64_t span_composite_final(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba,
-                             const uint8_t background[3], uint8_t* picture) {
+                             const uint8_t background[3], uint8_t* picture, int fresh) {
   SpanHeader h;
   const unsigned char* keys;
   const SpanRun* runs = span_parts(msg, &h, &keys);
-  const pixel_t bg = rgb8_word(background);
+  const uint32_t bg = rgb8_word(background);
   for (uint32_t k = 0; k < h.spans; k++) {
     SpanRun r;
     memcpy(&r, runs + k, sizeof r);
-    /* four bytes a pixel, the fourth overwritten by the next pixel's; three for the run's last */
-    uint32_t colour = 0;
-    for (uint32_t i = 0; i < r.length; i++) {
-      const int64_t t = (int64_t)r.start + i;
-      const pixel_t now = min_with_own(zbuf, t, depth, rgba, keys + 8 * (size_t)i);
-      zbuf[t] = PIXEL_EMPTY;
-      colour = (uint32_t)(now == PIXEL_EMPTY ? bg : now);
-      if (i + 1 < r.length) memcpy(picture + 3 * (size_t)t, &colour, 4);
-    }
-    memcpy(picture + 3 * ((size_t)r.start + r.length - 1), &colour, 3);
+    if (fresh)
+      final_run(zbuf, r, keys, depth, rgba, bg, picture, 1);
+    else
+      final_run(zbuf, r, keys, depth, rgba, bg, picture, 0);
     keys += 8 * (size_t)r.length;
   }
   return h.pixels;

@@ -56,8 +56,11 @@ int64_t span_composite(pixel_t* zbuf, const unsigned char* msg);
 
 /* Composites a checked message into zbuf, an image kept empty but where earlier messages of this
  * picture landed, with this node's own image still in its buffers (depth, rgba): each pixel takes
- * the minimum of the three. The message's runs say where it wrote. Returns the pixels. */
-int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba);
+ * the minimum of the three. The message's runs say where it wrote. fresh: no earlier message
+ * landed in its rows, so zbuf there is empty and is not read (a dense band's 8 bytes a pixel).
+ * Returns the pixels. */
+int64_t span_composite_buffers(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba,
+                               int fresh);
 
 /* A message's parts as the layout above places them: *h its header, *keys its first key; returns
  * its runs (h->spans of them; for a checked message, or one whose header fits its length). */
@@ -78,8 +81,9 @@ static inline const SpanRun* span_runs_of(const unsigned char* msg, uint32_t* sp
 /* The same for the picture's last message: each of its pixels' colour goes straight into the
  * picture (3 bytes a pixel; background where still empty) and its place in zbuf is emptied, so
  * only the pixels of earlier messages it does not reach are left for the caller to resolve
- * (those still holding a key). Returns the pixels. */
+ * (those still holding a key). fresh: no earlier message landed in its rows (every message on 2
+ * nodes), so zbuf is neither read nor written. Returns the pixels. */
 int64_t span_composite_final(pixel_t* zbuf, const unsigned char* msg, const float* depth, const uint8_t* rgba,
-                             const uint8_t background[3], uint8_t* picture);
+                             const uint8_t background[3], uint8_t* picture, int fresh);
 
 #endif

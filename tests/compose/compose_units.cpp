@@ -442,14 +442,14 @@ static void check_direct_pieces(const float* depth, const uint8_t* rgba, const p
     memset(&ctx, 0, sizeof ctx);
     int64_t active = 0;
     span_pack(other[0], 0, n, a, runs, &active);
-    span_composite_buffers(zbuf, a, depth, rgba);
+    span_composite_buffers(zbuf, a, depth, rgba, 1); /* the band's first message: zbuf empty */
     uint32_t spans;
     const SpanRun* held = span_runs_of(a, &spans);
     ctx.direct_held = (SpanRun*)malloc(sizeof(SpanRun) * (spans + 1));
     memcpy(ctx.direct_held, held, sizeof(SpanRun) * spans);
     ctx.direct_held_count = spans;
     span_pack(other[1], 0, n, b, runs, &active);
-    span_composite_final(zbuf, b, depth, rgba, bg, picture);
+    span_composite_final(zbuf, b, depth, rgba, bg, picture, 0);
     direct_buffers_finish(&ctx, zbuf, picture);
     free(ctx.direct_held);
     picture_of(ref, n, bg, want);
@@ -458,6 +458,29 @@ static void check_direct_pieces(const float* depth, const uint8_t* rgba, const p
     CHECK(!memcmp(picture, want, 3 * (size_t)n) && !left,
           "direct n %lld density %d: not the three images' picture, or %lld keys left", (long long)n, density,
           (long long)left);
+    /* two nodes: the only message of a band, fresh (zbuf neither read nor written: it is left
+     * holding a marker it must not see through, and must still hold it after) */
+    direct_paint_picture(depth, rgba, n, bg, picture);
+    memcpy(ref, full, sizeof(pixel_t) * (size_t)n);
+    compose_reference_add(ref, other[1], n);
+    for (int64_t t = 0; t < n; t++) zbuf[t] = 0x0123456789abcdefull;
+    span_composite_final(zbuf, b, depth, rgba, bg, picture, 1);
+    picture_of(ref, n, bg, want);
+    int64_t touched = 0;
+    for (int64_t t = 0; t < n; t++) touched += zbuf[t] != 0x0123456789abcdefull;
+    CHECK(!memcmp(picture, want, 3 * (size_t)n) && !touched,
+          "direct fresh n %lld density %d: not the two images' picture, or zbuf touched at %lld pixels", (long long)n,
+          density, (long long)touched);
+    /* and a fresh first message of three: the same key image as with zbuf read */
+    for (int64_t t = 0; t < n; t++) zbuf[t] = PIXEL_EMPTY;
+    span_composite_buffers(zbuf, a, depth, rgba, 0);
+    pixel_t* read_back = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)n);
+    memcpy(read_back, zbuf, sizeof(pixel_t) * (size_t)n);
+    for (int64_t t = 0; t < n; t++) zbuf[t] = PIXEL_EMPTY;
+    span_composite_buffers(zbuf, a, depth, rgba, 1);
+    CHECK(!memcmp(read_back, zbuf, sizeof(pixel_t) * (size_t)n), "direct n %lld density %d: fresh key image differs",
+          (long long)n, density);
+    free(read_back);
     for (int k = 0; k < 2; k++) free(other[k]);
     free(zbuf);
     free(ref);
