@@ -50,12 +50,12 @@ static const char* g_collective_name = "";
 /* ---- waiting (docs/NX.md, "Waiting") ----
  * A wait polls. With a core for every node of this host that is the lowest latency. With more
  * nodes than cores, a node that waits must give its core to the node it waits for: it yields
- * at every poll in vain from the NX_SPIN_POLLS-th on. That is the first: a poll costs a few
- * microseconds (Open MPI's locks and progress), and Linux's sched_yield hands the core over only
- * once the waiter has had its fair share, so 64 polls before the first yield let a waiter
- * sharing its core with the node it waited for keep that core for hundreds of microseconds at
- * each step of a collective (direct send on 4 ranks over 2 cores, docs/NX.md). Open MPI would yield at every
- * empty poll anywhere (mpi_yield_when_idle, its default when oversubscribed), also in DPFS's
+ * at every poll in vain from the NX_SPIN_POLLS-th on (idle_yield). That is the first: a poll
+ * costs a few microseconds (Open MPI's locks and progress), and Linux's sched_yield hands the
+ * core over only once the waiter has had its fair share, so 64 polls before the first yield let
+ * a waiter sharing its core with the node it waited for keep that core for hundreds of
+ * microseconds at each step of a collective (direct send on 4 ranks over 2 cores, docs/NX.md).
+ * Open MPI would yield at every empty poll anywhere (mpi_yield_when_idle, its default when oversubscribed), also in DPFS's
  * msgdone polls between triangles, where the node has work of its own: nx_start turns that off
  * unless the user set it (nx_core.cpp). NX_WAIT=spin or yield overrides the choice.
  * Every NX_SLOW_POLLS polls in vain (a few hundred microseconds) a wait looks further: whether a
@@ -127,6 +127,12 @@ static double now_seconds(void) {
 
 static void wait_slow_path(Wait* w);
 
+/* After the vain-th poll in a row that found nothing (vain >= 1). */
+static inline void idle_yield(long vain) {
+  if (g_idle_yield && vain >= NX_SPIN_POLLS)
+    sched_yield();
+}
+
 /* After one poll of a wait; progressed: the poll took a message. */
 static void idle_after_poll(Wait* w, int progressed) {
   if (progressed) {
@@ -136,8 +142,7 @@ static void idle_after_poll(Wait* w, int progressed) {
     return;
   }
   w->vain++;
-  if (g_idle_yield && w->vain >= NX_SPIN_POLLS)
-    sched_yield();
+  idle_yield(w->vain);
   if (w->sleep_ns || (w->vain & (NX_SLOW_POLLS - 1)) == 0)
     wait_slow_path(w);
 }
@@ -345,20 +350,19 @@ static void probe_from(int source, int tag, ProbedMessage* m) {
 
 /* Not MPI_Mrecv: a message above Open MPI's eager limit may need its sender's CPU to finish
  * arriving, and a blocking receive spins inside Open MPI without yielding (nx_start turns its
- * mpi_yield_when_idle off when oversubscribed). With the sender on the receiver's core that
- * spin holds the core for a whole time slice: direct send on 4 ranks over 2 cores took 2.2 ms
- * a picture in about half the runs instead of 0.9 (docs/COMPOSITION.md, "Against IceT"). So the
- * receive is started and tested here, yielding as the shim's waits do. */
+ * mpi_yield_when_idle off when oversubscribed), holding the core the sender may need: without
+ * Open MPI's single-copy transfers, direct send on 4 ranks over 2 cores took 20-28 ms a picture
+ * that way instead of 2.9 (docs/NX.md, "Waiting"). So the receive is started and tested here,
+ * yielding as the shim's waits do. */
 static void recv_probed(void* buf, int count, MPI_Datatype type, ProbedMessage* m) {
   MPI_Request req;
   MPI_Imrecv(buf, count, type, &m->msg, &req);
-  int done = 0;
-  for (long vain = 0;; vain++) {
+  for (long vain = 1;; vain++) {
+    int done = 0;
     MPI_Test(&req, &done, MPI_STATUS_IGNORE);
     if (done)
       return;
-    if (g_idle_yield && vain >= NX_SPIN_POLLS)
-      sched_yield();
+    idle_yield(vain);
   }
 }
 
