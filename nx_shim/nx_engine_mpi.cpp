@@ -164,9 +164,81 @@ struct PostedRecv {
 
 struct QueuedMessage {
   long type, node, length;
-  char* data;
+  char* data;      /* a system buffer (below), or 0 for an empty message */
+  size_t capacity; /* data's size */
   QueuedMessage* next;
 };
+
+/* ---- system buffers ----
+ * A message that arrives before its receive is posted is held in a buffer of the shim's, as NX
+ * held it in its system buffers. The buffers a queued message leaves are kept for the next ones
+ * rather than freed: a freed buffer of hundreds of kilobytes goes back to the system (glibc trims
+ * the heap's top, or unmaps it), and the next message then faults every page in again while it is
+ * copied in. On direct send at 4 ranks (node 0 posts 2 receives for 3 sub-images) that was 120
+ * faults a picture, and node 0's compositing took 3.5 ms instead of 1.1 whenever the heap's
+ * layout put the buffer at its top (docs/NX.md, "System buffers"). At most NX_SPARE_BUFFERS are
+ * kept, NX_SPARE_BYTES in all; beyond that the smallest go. */
+#define NX_SPARE_BUFFERS 8
+#define NX_SPARE_BYTES (64L << 20)
+struct SpareBuffer {
+  char* data;
+  size_t capacity;
+};
+static SpareBuffer g_spare[NX_SPARE_BUFFERS];
+static int g_spare_count = 0;
+static size_t g_spare_bytes = 0;
+static long g_held_messages = 0;   /* messages held before their receive (NX_STATS) */
+static long g_buffers_made = 0;    /* system buffers malloc'd for them */
+static long g_buffer_bytes_made = 0;
+
+/* A buffer of at least `length` bytes: the smallest spare that holds it, or a new one. */
+static char* system_buffer_take(long length, size_t* capacity) {
+  int best = -1;
+  for (int i = 0; i < g_spare_count; i++)
+    if (g_spare[i].capacity >= (size_t)length && (best < 0 || g_spare[i].capacity < g_spare[best].capacity))
+      best = i;
+  if (best >= 0) {
+    char* data = g_spare[best].data;
+    *capacity = g_spare[best].capacity;
+    g_spare_bytes -= g_spare[best].capacity;
+    g_spare[best] = g_spare[--g_spare_count];
+    return data;
+  }
+  char* data = (char*)malloc((size_t)length);
+  if (!data)
+    nx_fatal("out of memory queueing a message of %ld bytes", length);
+  *capacity = (size_t)length;
+  g_buffers_made++;
+  g_buffer_bytes_made += length;
+  return data;
+}
+
+/* Keeps a buffer for later messages, dropping the smallest kept ones to make room. */
+static void system_buffer_give(char* data, size_t capacity) {
+  if (!data)
+    return;
+  if (capacity > (size_t)NX_SPARE_BYTES) {
+    free(data);
+    return;
+  }
+  while (g_spare_count > 0 && (g_spare_count == NX_SPARE_BUFFERS || g_spare_bytes + capacity > (size_t)NX_SPARE_BYTES)) {
+    int smallest = 0;
+    for (int i = 1; i < g_spare_count; i++)
+      if (g_spare[i].capacity < g_spare[smallest].capacity)
+        smallest = i;
+    if (g_spare[smallest].capacity >= capacity) { /* the kept ones are all larger: keep them */
+      free(data);
+      return;
+    }
+    g_spare_bytes -= g_spare[smallest].capacity;
+    free(g_spare[smallest].data);
+    g_spare[smallest] = g_spare[--g_spare_count];
+  }
+  g_spare[g_spare_count].data = data;
+  g_spare[g_spare_count].capacity = capacity;
+  g_spare_count++;
+  g_spare_bytes += capacity;
+}
 
 static PostedRecv* g_posted_head = 0;
 static PostedRecv* g_posted_tail = 0;
@@ -313,7 +385,7 @@ static void post_completed(PostedRecv* p, long type, long length, long node) {
   }
 }
 
-static void queue_append(long type, long node, long length, char* data) {
+static void queue_append(long type, long node, long length, char* data, size_t capacity) {
   QueuedMessage* q = (QueuedMessage*)malloc(sizeof(QueuedMessage));
   if (!q)
     nx_fatal("out of memory queueing a message of %ld bytes", length);
@@ -321,6 +393,7 @@ static void queue_append(long type, long node, long length, char* data) {
   q->node = node;
   q->length = length;
   q->data = data;
+  q->capacity = capacity;
   q->next = 0;
   if (g_queue_tail)
     g_queue_tail->next = q;
@@ -396,13 +469,12 @@ static void handle_message(ProbedMessage* m) {
     return;
   }
   char* data = 0;
-  if (length > 0) {
-    data = (char*)malloc((size_t)length);
-    if (!data)
-      nx_fatal("out of memory queueing a message of %ld bytes", length);
-  }
+  size_t capacity = 0;
+  if (length > 0)
+    data = system_buffer_take(length, &capacity);
+  g_held_messages++;
   recv_probed(data, (int)length, MPI_BYTE, m);
-  queue_append(type, node, length, data);
+  queue_append(type, node, length, data, capacity);
 }
 
 /* Takes one message from MPI if one is there; returns 1 if it did. */
@@ -598,6 +670,12 @@ void nx_engine_finish(void) {
   free(msgs);
   free(reqs);
   MPI_Comm_free(&g_ctl_comm);
+  if (getenv("NX_STATS") && *getenv("NX_STATS") && strcmp(getenv("NX_STATS"), "0") != 0)
+    fprintf(stderr, "nx: node %ld: %ld messages held before their receive, in %ld system buffers made (%ld bytes)\n",
+            nx_me, g_held_messages, g_buffers_made, g_buffer_bytes_made);
+  while (g_spare_count > 0)
+    free(g_spare[--g_spare_count].data);
+  g_spare_bytes = 0;
 }
 
 /* Waits for a send's requests: w says which (csend, msgwait, msgcancel of a send). */
@@ -631,7 +709,7 @@ static int take_from_queue(PostedRecv* p) {
     if (g_queue_tail == q)
       g_queue_tail = prev;
     long type = q->type, length = q->length, node = q->node;
-    free(q->data);
+    system_buffer_give(q->data, q->capacity);
     free(q);
     post_completed(p, type, length, node);
     return 1;

@@ -29,6 +29,20 @@ foreach(case default:4160: zero:4096:-x|NX_EAGER_BYTES=0 chosen:16384:-x|NX_EAGE
                        PASS_REGULAR_EXPRESSION "nx_eager: 2 nodes, btl_vader_eager_limit ${bytes} on every node")
 endforeach()
 
+# ---- messages held before their receive (docs/NX.md, "System buffers"): 20 rounds, each message
+# taken while node 0 waits in a gsync and only then received; the held messages share one buffer
+# (one per round if each went back to malloc), and every byte arrives
+add_executable(nx_sysbuf nx_sysbuf.c)
+target_link_libraries(nx_sysbuf nx)
+foreach(np 2 3)
+  add_test(NAME nx.sysbuf.np${np}
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/expect_lines.sh
+                   "nx_sysbuf: 20 rounds of 300000 bytes, 0 wrong"
+                   "nx: node 0: 20 messages held before their receive, in 1 system buffers made [(]300000 bytes[)]"
+                   -- ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS} -np ${np} -x NX_STATS=1 $<TARGET_FILE:nx_sysbuf> 20 300000)
+  set_tests_properties(nx.sysbuf.np${np} PROPERTIES TIMEOUT 60 LABELS mpi PROCESSORS 2)
+endforeach()
+
 # ---- waiting with more nodes than cores (docs/NX.md, "Waiting"): the shim's waits yield, so it
 # turns off Open MPI's yield at every empty poll (on by default when mpirun oversubscribes) unless
 # the user set it. Plain mpirun here: delta_add_mpi_test's flags set it. On the 2-core CI machine
