@@ -18,6 +18,8 @@
 /* blocks 9 and 10 are the frame driver's; the modern schemes from 11 */
 #define MSG_DIRECT (MSG_COMPOSE_BASE + 11 * 10000L)        /* a compressed sub-image to node 0 */
 #define MSG_RADIXK (MSG_COMPOSE_BASE + 12 * 10000L)        /* + round */
+#define MSG_RADIXK_SPREAD (MSG_RADIXK + 50)                /* radix-k's single round from the buffers */
+#define MSG_RADIXK_COLLECT (MSG_RADIXK + 100)              /* + sender: its finished part to node 0 */
 #define MSG_SWAP23 (MSG_COMPOSE_BASE + 13 * 10000L)        /* + depth of the block composed (root 0) */
 
 #endif

@@ -19,8 +19,7 @@
 #include "compose_msg_types.h"
 #include "span_exchange.h"
 
-/* the k of each round into k[]; returns the rounds (at most 12 for N <= 4096) */
-static int radixk_factors(int n, int* k) {
+int radixk_factors(int n, int* k) {
   int r = 0;
   while (n % 4 == 0) { k[r++] = 4; n /= 4; }
   if (n % 2 == 0) { k[r++] = 2; n /= 2; }

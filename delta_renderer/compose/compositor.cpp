@@ -22,9 +22,10 @@ struct DeltaCompositor {
    * other schemes have no list (NULL) and get every pixel as a key */
   uint32_t* active;
   int64_t active_count;
-  /* direct send: zbuf is empty but where other ranks' pixels land on rank 0 (direct_buffers.h);
-   * own_picture is rank 0's picture when the caller passes none */
-  int direct;
+  /* direct send, and radix-k's single round (spread), work from the buffers (direct_buffers.h):
+   * zbuf is empty but where other ranks' pixels land; own_picture is rank 0's picture when the
+   * caller passes none, and every other rank's finished part under spread */
+  int direct, spread;
   uint8_t* own_picture;
 };
 
@@ -70,17 +71,19 @@ DeltaCompositor* delta_compositor_create(int width, int height, const char* sche
   }
   const int64_t pixels = (int64_t)width * height;
   c->direct = opt.scheme == SCHEME_DIRECT;
-  const int sparse = compose_scheme_clears_written(opt.scheme);
+  c->spread = opt.scheme == SCHEME_RADIXK && direct_spread_nodes((int)nodes);
+  const int sparse = compose_scheme_clears_written(opt.scheme) && !c->spread;
+  const int own_picture = (c->direct && me == 0) || c->spread;
   c->zbuf = (pixel_t*)malloc(sizeof(pixel_t) * (size_t)pixels);
   if (sparse) c->active = (uint32_t*)malloc(sizeof(uint32_t) * (size_t)pixels);
-  if (c->direct && me == 0) c->own_picture = (uint8_t*)malloc(3 * (size_t)pixels);
-  const int no_memory = !c->zbuf || (sparse && !c->active) || (c->direct && me == 0 && !c->own_picture);
+  if (own_picture) c->own_picture = (uint8_t*)malloc(3 * (size_t)pixels);
+  const int no_memory = !c->zbuf || (sparse && !c->active) || (own_picture && !c->own_picture);
   if (no_memory || gather_init(&c->gather, &c->ctx.map, me, GATHER_FULL, err, errlen) != 0) {
     if (no_memory) snprintf(err, errlen, "compose: out of memory for a %d x %d image", width, height);
     delta_compositor_destroy(c);
     return NULL;
   }
-  if (c->active || c->direct)
+  if (c->active || c->direct || c->spread)
     for (int64_t t = 0; t < pixels; t++) c->zbuf[t] = PIXEL_EMPTY;
   return c;
 }
@@ -162,10 +165,30 @@ static int compose_direct_from_buffers(DeltaCompositor* c, const float* depth, c
   return failed ? -1 : 0;
 }
 
+/* Radix-k's single round from the buffers (direct_buffers.h): every rank composites its part
+ * into its picture rows, then the collect brings the others' parts into rank 0's picture. */
+static int compose_spread_from_buffers(DeltaCompositor* c, const float* depth, const unsigned char* rgba,
+                                       const unsigned char background[3], unsigned char* picture,
+                                       DeltaComposeTimes* times, char* err, size_t errlen) {
+  const int me = c->ctx.my_node;
+  uint8_t* out = me == 0 && picture ? picture : c->own_picture;
+  long collect_mids[DIRECT_MAX_SPREAD];
+  double t0 = dclock();
+  const int64_t bad = direct_spread_compose(&c->ctx, c->zbuf, depth, rgba, background, out, collect_mids);
+  direct_buffers_finish(&c->ctx, c->zbuf, out); /* zbuf empty again, whatever came */
+  double t2 = dclock();
+  direct_spread_collect(&c->ctx, out, collect_mids);
+  const int failed = agree_images_good(c, bad, depth, err, errlen) != 0;
+  double t3 = dclock();
+  if (times) report_times(times, 0.0, t2 - t0, t3 - t2, t3 - t0);
+  return failed ? -1 : 0;
+}
+
 int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsigned char* rgba,
                              const unsigned char background[3], unsigned char* picture,
                              DeltaComposeTimes* times, char* err, size_t errlen) {
   if (c->direct) return compose_direct_from_buffers(c, depth, rgba, background, picture, times, err, errlen);
+  if (c->spread) return compose_spread_from_buffers(c, depth, rgba, background, picture, times, err, errlen);
   const int me = c->ctx.my_node;
   double t0 = dclock(), prepared;
   /* a bad image takes part as nothing drawn */

@@ -46,41 +46,72 @@ PIXEL_SCREEN_LOOP int64_t direct_paint_picture(const float* depth, const uint8_t
 
 int direct_pieces(int num_nodes) { return num_nodes <= 8 ? DIRECT_MAX_PIECES : 1; }
 
-/* Band `piece` of `pieces`, whole rows: [*begin, *end) of the screen's pixel indices. */
-static void piece_range(const ComposeContext* ctx, int piece, int pieces, int64_t* begin, int64_t* end) {
-  const int64_t h = ctx->opt.height, w = ctx->opt.width;
-  *begin = h * piece / pieces * w;
-  *end = h * (piece + 1) / pieces * w;
+int direct_spread_nodes(int num_nodes) {
+  int k[32];
+  return num_nodes >= 2 && num_nodes <= DIRECT_MAX_SPREAD && radixk_factors(num_nodes, k) == 1;
+}
+
+/* The pixels `node` composites: the whole screen at node 0 (direct), or its final part of
+ * radix-k's single round (spread: REGION_RADIXK). */
+static void own_range(const ComposeContext* ctx, int spread, int node, int64_t* lo, int64_t* hi) {
+  const int64_t z = ctx->screen_pixels;
+  *lo = spread ? region_radixk_begin(node, z, ctx->num_nodes) : 0;
+  *hi = spread ? region_radixk_begin(node + 1, z, ctx->num_nodes) : z;
+}
+
+/* How many bands a sender cuts each range into: pipelining pays for the one destination of
+ * direct send, and for spread only on 2 nodes (each node has N - 1 messages to overlap). */
+static int pieces_of(const ComposeContext* ctx, int spread) {
+  return spread ? (ctx->num_nodes == 2 ? DIRECT_MAX_PIECES : 1) : direct_pieces(ctx->num_nodes);
+}
+
+/* Band `piece` of `pieces` of [lo, hi): [*begin, *end), cut on 16-pixel blocks (KEY_BLOCK). */
+static void piece_range(int64_t lo, int64_t hi, int piece, int pieces, int64_t* begin, int64_t* end) {
+  *begin = piece == 0 ? lo : lo + (((hi - lo) * piece / pieces) & ~(int64_t)(KEY_BLOCK - 1));
+  *end = piece + 1 == pieces ? hi : lo + (((hi - lo) * (piece + 1) / pieces) & ~(int64_t)(KEY_BLOCK - 1));
+}
+
+static long composite_type(int spread) { return spread ? MSG_RADIXK_SPREAD : MSG_DIRECT; }
+
+static int64_t send_parts(ComposeContext* ctx, const float* depth, const uint8_t* rgba, int spread) {
+  ComposeCounters* c = &ctx->counters;
+  compose_counters_clear(c);
+  const int nodes = ctx->num_nodes, me = ctx->my_node, pieces = pieces_of(ctx, spread);
+  const int dests = spread ? nodes - 1 : 1;
+  long mids[DIRECT_MAX_SPREAD * DIRECT_MAX_PIECES];
+  int nmids = 0;
+  int64_t at = 0, bad = -1;
+  for (int j = 1; j <= dests; j++) {
+    const int dest = spread ? (me + j) % nodes : 0; /* each node starts with the one after it */
+    int64_t lo, hi;
+    own_range(ctx, spread, dest, &lo, &hi);
+    for (int p = 0; p < pieces; p++) {
+      int64_t begin, end, active = 0, bytes = -1;
+      piece_range(lo, hi, p, pieces, &begin, &end);
+      unsigned char* msg = ctx->span_send + at;
+      if (bad < 0) bytes = span_pack_buffers(depth, rgba, begin, end, msg, ctx->span_runs, &active, &bad);
+      if (bytes < 0) { /* this band and the rest: their nodes still expect them, as headers that say so */
+        const SpanHeader refused = {DIRECT_REFUSED, 0};
+        memcpy(msg, &refused, sizeof refused);
+        bytes = (int64_t)sizeof refused;
+      }
+      c->pixels_scanned += end - begin;
+      c->active_pixels += active;
+      c->bytes_packed += bytes;
+      c->pixels_sent[0] += active;
+      compose_charge(ctx); /* the packing, before the message leaves */
+      mids[nmids++] = isend(composite_type(spread), msg, (long)bytes, dest, 0);
+      c->messages_sent[0]++;
+      c->bytes_sent[0] += bytes;
+      at += bytes;
+    }
+  }
+  for (int m = 0; m < nmids; m++) msgwait(mids[m]);
+  return bad;
 }
 
 int64_t direct_buffers_send(ComposeContext* ctx, const float* depth, const uint8_t* rgba) {
-  ComposeCounters* c = &ctx->counters;
-  compose_counters_clear(c);
-  const int pieces = direct_pieces(ctx->num_nodes);
-  long mids[DIRECT_MAX_PIECES];
-  int64_t at = 0, bad = -1;
-  for (int p = 0; p < pieces; p++) {
-    int64_t begin, end, active = 0, bytes = -1;
-    piece_range(ctx, p, pieces, &begin, &end);
-    unsigned char* msg = ctx->span_send + at;
-    if (bad < 0) bytes = span_pack_buffers(depth, rgba, begin, end, msg, ctx->span_runs, &active, &bad);
-    if (bytes < 0) { /* this band and the rest: node 0 still expects them, as headers that say so */
-      const SpanHeader refused = {DIRECT_REFUSED, 0};
-      memcpy(msg, &refused, sizeof refused);
-      bytes = (int64_t)sizeof refused;
-    }
-    c->pixels_scanned += end - begin;
-    c->active_pixels += active;
-    c->bytes_packed += bytes;
-    c->pixels_sent[0] += active;
-    compose_charge(ctx); /* the packing, before the message leaves */
-    mids[p] = isend(MSG_DIRECT, msg, (long)bytes, 0, 0);
-    c->messages_sent[0]++;
-    c->bytes_sent[0] += bytes;
-    at += bytes;
-  }
-  for (int p = 0; p < pieces; p++) msgwait(mids[p]);
-  return bad;
+  return send_parts(ctx, depth, rgba, 0);
 }
 
 /* The runs of a message composited into the key image, kept for direct_buffers_finish. */
@@ -99,47 +130,53 @@ static void hold_runs(ComposeContext* ctx, const unsigned char* msg, long from) 
   ctx->direct_held_count += spans;
 }
 
-/* Node 0's own band p into the picture; *bad, if still -1, gets its first bad pixel. */
-static void paint_band(const ComposeContext* ctx, int p, int pieces, const float* depth, const uint8_t* rgba,
+/* This node's own band [begin, end) into the picture; *bad, if still -1, gets its first bad pixel. */
+static void paint_band(int64_t begin, int64_t end, const float* depth, const uint8_t* rgba,
                        const uint8_t background[3], uint8_t* picture, int64_t* bad) {
-  int64_t begin, end;
-  piece_range(ctx, p, pieces, &begin, &end);
   const int64_t b = direct_paint_picture(depth + begin, rgba + 4 * begin, end - begin, background, picture + 3 * begin);
   if (*bad < 0 && b >= 0) *bad = begin + b;
 }
 
-int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* depth, const uint8_t* rgba,
-                               const uint8_t background[3], uint8_t* picture) {
+static int64_t receive_parts(ComposeContext* ctx, pixel_t* zbuf, const float* depth, const uint8_t* rgba,
+                             const uint8_t background[3], uint8_t* picture, int spread) {
   ComposeCounters* c = &ctx->counters;
-  compose_counters_clear(c);
+  if (!spread) compose_counters_clear(c); /* spread: the sends counted already */
   ctx->direct_held_count = 0;
   /* Two receives posted, each message composited as it lands, whichever node it is from; a
    * node's bands come in order (NX keeps one sender's messages of a type in order), and the last
    * message of a band goes straight into the picture. This node's own bands are painted while
    * nothing has come, and a band before anything is composited into it. */
-  const int others = ctx->num_nodes - 1, pieces = direct_pieces(ctx->num_nodes), total = others * pieces;
+  const int nodes = ctx->num_nodes, me = ctx->my_node, pieces = pieces_of(ctx, spread);
+  const int others = nodes - 1, total = others * pieces;
+  const long type = composite_type(spread);
+  int64_t lo, hi;
+  own_range(ctx, spread, me, &lo, &hi);
   int band_left[DIRECT_MAX_PIECES], band_touched[DIRECT_MAX_PIECES], painted = 0;
-  int64_t bad = -1;
+  int64_t bad = -1, begin, end;
   for (int p = 0; p < pieces; p++) {
     band_left[p] = others;
     band_touched[p] = 0; /* no message composited into the band yet: its zbuf rows are empty */
   }
-  for (int n = 1; n < ctx->num_nodes; n++) ctx->span_slot[n] = 0; /* the band expected next */
+  for (int n = 0; n < nodes; n++) ctx->span_slot[n] = n == me ? -1 : 0; /* the band expected next */
   long rmid[2] = {-1, -1};
-  for (int k = 0; k < 2 && k < total; k++) rmid[k] = irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity);
+  for (int k = 0; k < 2 && k < total; k++) rmid[k] = irecv(type, ctx->span_recv[k], (long)ctx->span_capacity);
   for (int m = 0; m < total; m++) {
     const int k = m & 1;
     int arrived = 0; /* msgdone's 1 completes (and releases) the receive, as msgwait does */
-    while (painted < pieces && !(arrived = (int)msgdone(rmid[k])))
-      paint_band(ctx, painted++, pieces, depth, rgba, background, picture, &bad);
+    while (painted < pieces && !(arrived = (int)msgdone(rmid[k]))) {
+      piece_range(lo, hi, painted++, pieces, &begin, &end);
+      paint_band(begin, end, depth, rgba, background, picture, &bad);
+    }
     if (!arrived) msgwait(rmid[k]);
     const long got = infocount(), from = infonode();
-    if (from < 1 || from >= ctx->num_nodes || ctx->span_slot[from] >= pieces)
-      compose_fatal(MSG_DIRECT, from, "no more of a sub-image comes from that node");
+    if (from < 0 || from >= nodes || from == me || ctx->span_slot[from] >= pieces)
+      compose_fatal(type, from, "no more of a sub-image comes from that node");
     const int p = ctx->span_slot[from]++;
-    while (painted <= p) paint_band(ctx, painted++, pieces, depth, rgba, background, picture, &bad);
-    int64_t begin, end;
-    piece_range(ctx, p, pieces, &begin, &end);
+    while (painted <= p) {
+      piece_range(lo, hi, painted++, pieces, &begin, &end);
+      paint_band(begin, end, depth, rgba, background, picture, &bad);
+    }
+    piece_range(lo, hi, p, pieces, &begin, &end);
     const int last = --band_left[p] == 0;
     const unsigned char* msg = ctx->span_recv[k];
     SpanHeader h;
@@ -147,7 +184,7 @@ int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* 
     if (got == (long)sizeof h && h.spans == DIRECT_REFUSED && h.pixels == 0) {
       /* that node's image is bad: the agreement after the exchange says so everywhere */
     } else {
-      c->pixels_composed += span_check(msg, got, begin, end, from, MSG_DIRECT);
+      c->pixels_composed += span_check(msg, got, begin, end, from, type);
       if (last) {
         span_composite_final(zbuf, msg, depth, rgba, background, picture, !band_touched[p]);
       } else {
@@ -159,13 +196,46 @@ int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* 
     c->messages_received[0]++;
     c->bytes_unpacked += got;
     compose_charge(ctx); /* this node's composition of that message */
-    rmid[k] = m + 2 < total ? irecv(MSG_DIRECT, ctx->span_recv[k], (long)ctx->span_capacity) : -1;
+    rmid[k] = m + 2 < total ? irecv(type, ctx->span_recv[k], (long)ctx->span_capacity) : -1;
   }
-  while (painted < pieces) /* alone, or nothing came into the last bands */
-    paint_band(ctx, painted++, pieces, depth, rgba, background, picture, &bad);
-  for (int n = 1; n < ctx->num_nodes; n++) ctx->span_slot[n] = -1;
-  c->pixels_scanned += ctx->screen_pixels;
+  while (painted < pieces) { /* alone, or nothing came into the last bands */
+    piece_range(lo, hi, painted++, pieces, &begin, &end);
+    paint_band(begin, end, depth, rgba, background, picture, &bad);
+  }
+  for (int n = 0; n < nodes; n++) ctx->span_slot[n] = -1;
+  c->pixels_scanned += hi - lo;
   return bad;
+}
+
+int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* depth, const uint8_t* rgba,
+                               const uint8_t background[3], uint8_t* picture) {
+  return receive_parts(ctx, zbuf, depth, rgba, background, picture, 0);
+}
+
+int64_t direct_spread_compose(ComposeContext* ctx, pixel_t* zbuf, const float* depth, const uint8_t* rgba,
+                              const uint8_t background[3], uint8_t* picture, long* collect_mids) {
+  const int nodes = ctx->num_nodes, me = ctx->my_node;
+  if (me == 0) /* the others' finished parts land in the picture while node 0 composites its own */
+    for (int n = 1; n < nodes; n++) {
+      int64_t lo, hi;
+      own_range(ctx, 1, n, &lo, &hi);
+      collect_mids[n] = irecv(MSG_RADIXK_COLLECT + n, picture + 3 * lo, (long)(3 * (hi - lo)));
+    }
+  const int64_t bad_sent = send_parts(ctx, depth, rgba, 1);
+  const int64_t bad_own = receive_parts(ctx, zbuf, depth, rgba, background, picture, 1);
+  /* the parts are checked in sending order, not the screen's: name the first bad pixel on it */
+  return bad_sent >= 0 || bad_own >= 0 ? depth_first_bad(depth, 0, ctx->screen_pixels) : -1;
+}
+
+void direct_spread_collect(ComposeContext* ctx, const uint8_t* picture, const long* collect_mids) {
+  const int nodes = ctx->num_nodes, me = ctx->my_node;
+  if (me == 0) {
+    for (int n = 1; n < nodes; n++) msgwait(collect_mids[n]);
+    return;
+  }
+  int64_t lo, hi;
+  own_range(ctx, 1, me, &lo, &hi);
+  csend(MSG_RADIXK_COLLECT + me, (void*)(picture + 3 * lo), (long)(3 * (hi - lo)), 0, 0);
 }
 
 void direct_buffers_finish(ComposeContext* ctx, pixel_t* zbuf, uint8_t* picture) {

@@ -46,6 +46,25 @@ int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* 
 int64_t direct_paint_picture(const float* depth, const uint8_t* rgba, int64_t pixels, const uint8_t background[3],
                              uint8_t* picture);
 
+/* Radix-k's single round from the buffers (spread): with N = 2, 3, 4, 5 or 7 nodes radix-k is one
+ * round of direct send among all of them, each node compositing its final part (REGION_RADIXK).
+ * The compositor library takes that round straight from the buffers, as direct send does: every
+ * node packs each other node's part from its own buffers (span_pack_buffers) and sends it there,
+ * composites the N - 1 messages for its own part against its buffers into the picture's rows
+ * (node 0's picture, or the node's own picture buffer), and then every node but 0 sends its
+ * finished part to node 0 as it stands (3 bytes a pixel), into the receive node 0 posted at the
+ * start. No key image is made of any sub-image; the pixels are the minimum of the same keys. */
+enum { DIRECT_MAX_SPREAD = 8 };
+int direct_spread_nodes(int num_nodes); /* 1 where the compositor spreads radix-k this way */
+
+/* Every node: its parts sent, its own part composited into picture (node 0: posting first the
+ * receives of the others' finished parts into it, their ids in collect_mids[1 .. N-1]). Returns
+ * -1, or the first pixel of its own image whose depth is bad. zbuf is left for direct_buffers_finish. */
+int64_t direct_spread_compose(ComposeContext* ctx, pixel_t* zbuf, const float* depth, const uint8_t* rgba,
+                              const uint8_t background[3], uint8_t* picture, long* collect_mids);
+/* Then the collect: node 0 waits for the others' parts; the others send theirs from picture. */
+void direct_spread_collect(ComposeContext* ctx, const uint8_t* picture, const long* collect_mids);
+
 /* Node 0, the last step: the colours of the held runs' pixels that the last message did not
  * reach into the picture, and zbuf empty again. */
 void direct_buffers_finish(ComposeContext* ctx, pixel_t* zbuf, uint8_t* picture);

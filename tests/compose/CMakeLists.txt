@@ -56,6 +56,13 @@ foreach(scheme bs pp ppb dpf dpfl dpfs dpfsl direct radixk swap23)
                          FAIL_REGULAR_EXPRESSION "WRONG")
   endforeach()
 endforeach()
+# radix-k's single round from the buffers (direct_buffers.h) on the other node counts it takes: 5 and 7
+foreach(np 5 7)
+  delta_add_mpi_test(NAME compose.library.radixk.np${np} NP ${np} TIMEOUT 90
+                     COMMAND $<TARGET_FILE:compose_example_intree> radixk full)
+  set_tests_properties(compose.library.radixk.np${np} PROPERTIES
+                       PASS_REGULAR_EXPRESSION "frame 3: the picture is right" FAIL_REGULAR_EXPRESSION "WRONG")
+endforeach()
 foreach(scheme pp dpfl swap23) # the default collect, the paper's gather
   delta_add_mpi_test(NAME compose.library.${scheme}.full.np4 NP 4 TIMEOUT 60
                      COMMAND $<TARGET_FILE:compose_example_intree> ${scheme} full)

@@ -51,12 +51,15 @@ case(depth_above_one 3 ${OUT}/big "rank 0: the depth at row 0, column 5 is 2.5" 
 # (rank 1) and the display rank's own (rank 0)
 case(nan_depth_direct 3 ${OUT}/nan "rank 1: the depth at row 1, column 6 is nan.*|rank 1's image is bad" 1 --scheme direct)
 case(depth_above_one_direct 3 ${OUT}/big "rank 0: the depth at row 0, column 5 is 2.5" 1 --scheme direct)
+# and through radix-k's single round from the buffers (3 ranks), where every rank sends and
+# composites before the agreement (its NaN and two-bad cases below)
+case(depth_above_one_radixk 3 ${OUT}/big "rank 0: the depth at row 0, column 5 is 2.5" 1 --scheme radixk)
 # DPF and DPFL take another node's pixels from the buffers straight into its queue, a node at a
 # time: two bad depths on rank 1, a NaN at row 3 (node 0's under DPFL on the 1 x 3 mesh, met
 # first) and 2.5 at row 1 (its own, met later), and the message names the first in screen order
 copy_good(two)
 execute_process(COMMAND python3 -c "import struct,sys; f=open(sys.argv[1],'r+b'); f.seek(4*(3*64+2)); f.write(struct.pack('<f', float('nan'))); f.seek(4*70); f.write(struct.pack('<f', 2.5))" ${OUT}/two/rank-001.zc)
-foreach(scheme dpfl dpf)
+foreach(scheme dpfl dpf radixk)
   case(two_bad_${scheme} 3 ${OUT}/two "rank 1: the depth at row 1, column 6 is 2.5" 1 --scheme ${scheme})
   case(nan_depth_${scheme} 3 ${OUT}/nan "rank 1: the depth at row 1, column 6 is nan.*|rank 1's image is bad" 1 --scheme ${scheme})
 endforeach()
