@@ -294,10 +294,9 @@ int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, 
   /* direct from buffers packs its bands one after another into one buffer: a header and a run
    * more per band (direct_buffers.h) */
   if (!failed && s == SCHEME_DIRECT) failed = init_span_steps(ctx, ctx->screen_pixels + 2 * DIRECT_MAX_PIECES) != 0;
-  /* radix-k's single round from the buffers (direct_buffers.h) has every part it sends out at once */
-  if (!failed && s == SCHEME_RADIXK)
-    failed = init_span_steps(ctx, direct_spread_nodes(ctx->num_nodes) ? ctx->screen_pixels + 2 * DIRECT_MAX_PIECES
-                                                                      : ctx->screen_pixels / 2 + 1) != 0;
+  /* the compositor's radix-k of a single round (direct_buffers.h) has every part it sends out at
+   * once: room for a whole screen's runs (sparse buffers: pages only where a picture writes) */
+  if (!failed && s == SCHEME_RADIXK) failed = init_span_steps(ctx, ctx->screen_pixels + 2 * DIRECT_MAX_PIECES) != 0;
   if (!failed && s == SCHEME_SWAP23) failed = init_span_steps(ctx, ctx->screen_pixels / 2 + 1) != 0;
   if (!failed && opt->audit) {
     ctx->audit_stamp = (uint32_t*)calloc((size_t)ctx->screen_pixels, sizeof(uint32_t));

@@ -299,8 +299,6 @@ int64_t compose_dpf_clear_written(ComposeContext* ctx, pixel_t* zbuf);
 /* The modern schemes (one file each, each naming its source). */
 void compose_direct(ComposeContext* ctx, pixel_t* zbuf);
 void compose_radixk(ComposeContext* ctx, pixel_t* zbuf);
-/* radix-k's k of each round for n nodes into k[] (room for 32); returns the rounds */
-int radixk_factors(int n, int* k);
 void compose_swap23(ComposeContext* ctx, pixel_t* zbuf);
 
 /* DPFS/DPFSL (§4.7) overlapped with rendering. The caller's render_chunk renders items

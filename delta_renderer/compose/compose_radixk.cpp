@@ -19,15 +19,6 @@
 #include "compose_msg_types.h"
 #include "span_exchange.h"
 
-int radixk_factors(int n, int* k) {
-  int r = 0;
-  while (n % 4 == 0) { k[r++] = 4; n /= 4; }
-  if (n % 2 == 0) { k[r++] = 2; n /= 2; }
-  for (int p = 3; n > 1; p += 2)
-    while (n % p == 0) { k[r++] = p; n /= p; }
-  return r;
-}
-
 void compose_radixk(ComposeContext* ctx, pixel_t* zbuf) {
   const int nodes = ctx->num_nodes, me = ctx->my_node;
   const int64_t z = ctx->screen_pixels;

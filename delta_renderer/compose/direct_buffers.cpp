@@ -46,11 +46,6 @@ PIXEL_SCREEN_LOOP int64_t direct_paint_picture(const float* depth, const uint8_t
 
 int direct_pieces(int num_nodes) { return num_nodes <= 8 ? DIRECT_MAX_PIECES : 1; }
 
-int direct_spread_nodes(int num_nodes) {
-  int k[32];
-  return num_nodes >= 2 && num_nodes <= DIRECT_MAX_SPREAD && radixk_factors(num_nodes, k) == 1;
-}
-
 /* The pixels `node` composites: the whole screen at node 0 (direct), or its final part of
  * radix-k's single round (spread: REGION_RADIXK). */
 static void own_range(const ComposeContext* ctx, int spread, int node, int64_t* lo, int64_t* hi) {
@@ -118,6 +113,7 @@ int64_t direct_buffers_send(ComposeContext* ctx, const float* depth, const uint8
 static void hold_runs(ComposeContext* ctx, const unsigned char* msg, long from) {
   uint32_t spans;
   const SpanRun* runs = span_runs_of(msg, &spans);
+  if (spans == 0) return; /* nothing drawn there (the held list may not exist yet) */
   if (ctx->direct_held_count + spans > ctx->direct_held_capacity) {
     int64_t cap = ctx->direct_held_capacity ? 2 * ctx->direct_held_capacity : 4096;
     while (cap < ctx->direct_held_count + spans) cap *= 2;

@@ -55,7 +55,11 @@ int64_t direct_paint_picture(const float* depth, const uint8_t* rgba, int64_t pi
  * finished part to node 0 as it stands (3 bytes a pixel), into the receive node 0 posted at the
  * start. No key image is made of any sub-image; the pixels are the minimum of the same keys. */
 enum { DIRECT_MAX_SPREAD = 8 };
-int direct_spread_nodes(int num_nodes); /* 1 where the compositor spreads radix-k this way */
+/* 1 where the compositor spreads radix-k this way: a single round, at most DIRECT_MAX_SPREAD nodes */
+static inline int direct_spread_nodes(int num_nodes) {
+  int k[32];
+  return num_nodes >= 2 && num_nodes <= DIRECT_MAX_SPREAD && radixk_factors(num_nodes, k) == 1;
+}
 
 /* Every node: its parts sent, its own part composited into picture (node 0: posting first the
  * receives of the others' finished parts into it, their ids in collect_mids[1 .. N-1]). Returns

@@ -62,6 +62,18 @@ static inline int64_t region_radixk_begin(int64_t p, int64_t screen_pixels, int6
   return p * screen_pixels / nodes;
 }
 
+/* Radix-k's k of each round for n nodes into k[] (room for 32): as many 4s as divide n, then one
+ * 2 if 2 still divides it, then n's odd prime factors in increasing order (compose_radixk.cpp).
+ * Returns the rounds. */
+static inline int radixk_factors(int n, int* k) {
+  int r = 0;
+  while (n % 4 == 0) { k[r++] = 4; n /= 4; }
+  if (n % 2 == 0) { k[r++] = 2; n /= 2; }
+  for (int p = 3; n > 1; p += 2)
+    while (n % p == 0) { k[r++] = p; n /= p; }
+  return r;
+}
+
 static inline const PixelRun* region_node_runs(const RegionMap* m, int node) {
   return m->node_runs + m->node_sets[node].first;
 }
