@@ -68,12 +68,13 @@ static void piece_range(int64_t lo, int64_t hi, int piece, int pieces, int64_t* 
 
 static long composite_type(int spread) { return spread ? MSG_RADIXK_SPREAD : MSG_DIRECT; }
 
-static int64_t send_parts(ComposeContext* ctx, const float* depth, const uint8_t* rgba, int spread) {
+/* Packs and sends this node's parts for the others; their sends' ids into mids[*nmids], not
+ * waited for: the caller may take messages meanwhile (span_send is not touched again). */
+static int64_t send_parts(ComposeContext* ctx, const float* depth, const uint8_t* rgba, int spread, long* mids,
+                          int* nmids_out) {
   ComposeCounters* c = &ctx->counters;
-  compose_counters_clear(c);
   const int nodes = ctx->num_nodes, me = ctx->my_node, pieces = pieces_of(ctx, spread);
   const int dests = spread ? nodes - 1 : 1;
-  long mids[DIRECT_MAX_SPREAD * DIRECT_MAX_PIECES];
   int nmids = 0;
   int64_t at = 0, bad = -1;
   for (int j = 1; j <= dests; j++) {
@@ -101,12 +102,25 @@ static int64_t send_parts(ComposeContext* ctx, const float* depth, const uint8_t
       at += bytes;
     }
   }
-  for (int m = 0; m < nmids; m++) msgwait(mids[m]);
+  *nmids_out = nmids;
   return bad;
 }
 
 int64_t direct_buffers_send(ComposeContext* ctx, const float* depth, const uint8_t* rgba) {
-  return send_parts(ctx, depth, rgba, 0);
+  long mids[DIRECT_MAX_PIECES];
+  int nmids = 0;
+  compose_counters_clear(&ctx->counters);
+  const int64_t bad = send_parts(ctx, depth, rgba, 0, mids, &nmids);
+  for (int m = 0; m < nmids; m++) msgwait(mids[m]);
+  return bad;
+}
+
+/* The two receives a node composites through, posted (for spread, before its own sends go, so
+ * that the first messages land in them rather than in the NX layer's held buffers). */
+static void post_receives(ComposeContext* ctx, int spread, long rmid[2]) {
+  const int total = (ctx->num_nodes - 1) * pieces_of(ctx, spread);
+  for (int k = 0; k < 2; k++)
+    rmid[k] = k < total ? irecv(composite_type(spread), ctx->span_recv[k], (long)ctx->span_capacity) : -1;
 }
 
 /* The runs of a message composited into the key image, kept for direct_buffers_finish. */
@@ -133,10 +147,10 @@ static void paint_band(int64_t begin, int64_t end, const float* depth, const uin
   if (*bad < 0 && b >= 0) *bad = begin + b;
 }
 
+/* rmid: the receives post_receives posted. */
 static int64_t receive_parts(ComposeContext* ctx, pixel_t* zbuf, const float* depth, const uint8_t* rgba,
-                             const uint8_t background[3], uint8_t* picture, int spread) {
+                             const uint8_t background[3], uint8_t* picture, int spread, long rmid[2]) {
   ComposeCounters* c = &ctx->counters;
-  if (!spread) compose_counters_clear(c); /* spread: the sends counted already */
   ctx->direct_held_count = 0;
   /* Two receives posted, each message composited as it lands, whichever node it is from; a
    * node's bands come in order (NX keeps one sender's messages of a type in order), and the last
@@ -154,8 +168,6 @@ static int64_t receive_parts(ComposeContext* ctx, pixel_t* zbuf, const float* de
     band_touched[p] = 0; /* no message composited into the band yet: its zbuf rows are empty */
   }
   for (int n = 0; n < nodes; n++) ctx->span_slot[n] = n == me ? -1 : 0; /* the band expected next */
-  long rmid[2] = {-1, -1};
-  for (int k = 0; k < 2 && k < total; k++) rmid[k] = irecv(type, ctx->span_recv[k], (long)ctx->span_capacity);
   for (int m = 0; m < total; m++) {
     const int k = m & 1;
     int arrived = 0; /* msgdone's 1 completes (and releases) the receive, as msgwait does */
@@ -205,7 +217,10 @@ static int64_t receive_parts(ComposeContext* ctx, pixel_t* zbuf, const float* de
 
 int64_t direct_buffers_receive(ComposeContext* ctx, pixel_t* zbuf, const float* depth, const uint8_t* rgba,
                                const uint8_t background[3], uint8_t* picture) {
-  return receive_parts(ctx, zbuf, depth, rgba, background, picture, 0);
+  compose_counters_clear(&ctx->counters);
+  long rmid[2];
+  post_receives(ctx, 0, rmid);
+  return receive_parts(ctx, zbuf, depth, rgba, background, picture, 0, rmid);
 }
 
 int64_t direct_spread_compose(ComposeContext* ctx, pixel_t* zbuf, const float* depth, const uint8_t* rgba,
@@ -217,8 +232,22 @@ int64_t direct_spread_compose(ComposeContext* ctx, pixel_t* zbuf, const float* d
       own_range(ctx, 1, n, &lo, &hi);
       collect_mids[n] = irecv(MSG_RADIXK_COLLECT + n, picture + 3 * lo, (long)(3 * (hi - lo)));
     }
-  const int64_t bad_sent = send_parts(ctx, depth, rgba, 1);
-  const int64_t bad_own = receive_parts(ctx, zbuf, depth, rgba, background, picture, 1);
+  compose_counters_clear(&ctx->counters);
+  long rmid[2], mids[DIRECT_MAX_SPREAD * DIRECT_MAX_PIECES];
+  int nmids = 0;
+  /* On 2 nodes both of a node's messages fit the two receives, posted before its own go: none is
+   * held and copied (3-4% faster on Teapot's frame 20, 5 alternated runs). With more nodes the
+   * sends go and complete first (posting first was 4% slower at 4 ranks there). */
+  const int post_first = nodes == 2;
+  if (post_first) post_receives(ctx, 1, rmid);
+  const int64_t bad_sent = send_parts(ctx, depth, rgba, 1, mids, &nmids);
+  if (!post_first) {
+    for (int m = 0; m < nmids; m++) msgwait(mids[m]);
+    nmids = 0;
+    post_receives(ctx, 1, rmid);
+  }
+  const int64_t bad_own = receive_parts(ctx, zbuf, depth, rgba, background, picture, 1, rmid);
+  for (int m = 0; m < nmids; m++) msgwait(mids[m]);
   /* the parts are checked in sending order, not the screen's: name the first bad pixel on it */
   return bad_sent >= 0 || bad_own >= 0 ? depth_first_bad(depth, 0, ctx->screen_pixels) : -1;
 }
