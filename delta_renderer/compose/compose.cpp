@@ -291,12 +291,13 @@ int compose_init(ComposeContext* ctx, const ComposeOptions* opt, int num_nodes, 
   if (!failed && (s == SCHEME_DPFS || s == SCHEME_DPFSL)) failed = init_dpfs_buffers(ctx) != 0;
   /* direct's pieces are the whole screen; radix-k's and 2-3 swap's at most half (every step
    * splits among at least two) */
-  /* direct from buffers packs its bands one after another into one buffer: a header and a run
-   * more per band (direct_buffers.h) */
+  /* direct from buffers packs its bands one after another into one buffer, and the compositor's
+   * radix-k of a single round every part it sends (direct_buffers.h): the whole screen's pixels,
+   * and a header and a run more per message, of which radix-k has up to (N - 1) x pieces, each
+   * one pixel long at worst (sparse buffers: pages only where a picture writes) */
   if (!failed && s == SCHEME_DIRECT) failed = init_span_steps(ctx, ctx->screen_pixels + 2 * DIRECT_MAX_PIECES) != 0;
-  /* the compositor's radix-k of a single round (direct_buffers.h) has every part it sends out at
-   * once: room for a whole screen's runs (sparse buffers: pages only where a picture writes) */
-  if (!failed && s == SCHEME_RADIXK) failed = init_span_steps(ctx, ctx->screen_pixels + 2 * DIRECT_MAX_PIECES) != 0;
+  if (!failed && s == SCHEME_RADIXK)
+    failed = init_span_steps(ctx, ctx->screen_pixels + 2 * DIRECT_MAX_SPREAD * DIRECT_MAX_PIECES) != 0;
   if (!failed && s == SCHEME_SWAP23) failed = init_span_steps(ctx, ctx->screen_pixels / 2 + 1) != 0;
   if (!failed && opt->audit) {
     ctx->audit_stamp = (uint32_t*)calloc((size_t)ctx->screen_pixels, sizeof(uint32_t));

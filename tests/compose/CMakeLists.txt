@@ -34,6 +34,9 @@ foreach(scene tetra teapot lattice tree mountain)
     set_tests_properties(compose.dump.${scene}.np${np} PROPERTIES TIMEOUT 300 LABELS mpi)
   endforeach()
 endforeach()
+add_test(NAME compose.tiny.np7 COMMAND ${CMAKE_COMMAND} ${DC_ARGS} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/tiny
+                                       -P ${COMPOSE_TEST_DIR}/tiny_compose.cmake)
+set_tests_properties(compose.tiny.np7 PROPERTIES TIMEOUT 300 LABELS mpi PROCESSORS 2)
 add_test(NAME compose.bad_input COMMAND ${CMAKE_COMMAND} ${DC_ARGS} -DOUT=${CMAKE_CURRENT_BINARY_DIR}/bad_input
                                         -P ${COMPOSE_TEST_DIR}/compose_bad_input.cmake)
 set_tests_properties(compose.bad_input PROPERTIES TIMEOUT 300 LABELS "mpi;hardening")
