@@ -670,7 +670,8 @@ void nx_engine_finish(void) {
   free(msgs);
   free(reqs);
   MPI_Comm_free(&g_ctl_comm);
-  if (getenv("NX_STATS") && *getenv("NX_STATS") && strcmp(getenv("NX_STATS"), "0") != 0)
+  const char* stats = getenv("NX_STATS");
+  if (stats && *stats && strcmp(stats, "0") != 0)
     fprintf(stderr, "nx: node %ld: %ld messages held before their receive, in %ld system buffers made (%ld bytes)\n",
             nx_me, g_held_messages, g_buffers_made, g_buffer_bytes_made);
   while (g_spare_count > 0)

@@ -142,44 +142,33 @@ static void report_times(DeltaComposeTimes* times, double prepare, double compos
   times->total_s = m[3];
 }
 
-/* Direct send from the buffers (direct_buffers.h): rank 0 paints into the picture itself. A sender
- * whose image is bad sends a refusal instead of its bands; the agreement comes at the end. */
-static int compose_direct_from_buffers(DeltaCompositor* c, const float* depth, const unsigned char* rgba,
-                                       const unsigned char background[3], unsigned char* picture,
-                                       DeltaComposeTimes* times, char* err, size_t errlen) {
-  const int me = c->ctx.my_node;
-  double t0 = dclock();
-  int64_t bad;
-  if (me == 0) {
-    uint8_t* out = picture ? picture : c->own_picture;
-    bad = direct_buffers_receive(&c->ctx, c->zbuf, depth, rgba, background, out);
-    direct_buffers_finish(&c->ctx, c->zbuf, out); /* zbuf empty again, whatever came */
-  } else {
-    bad = direct_buffers_send(&c->ctx, depth, rgba);
-  }
-  double t2 = dclock();
-  const int failed = agree_images_good(c, bad, depth, err, errlen) != 0;
-  double t3 = dclock();
-  /* packing, painting and compositing overlap: all of it is compose; the agreement is collect's */
-  if (times) report_times(times, 0.0, t2 - t0, t3 - t2, t3 - t0);
-  return failed ? -1 : 0;
-}
-
-/* Radix-k's single round from the buffers (direct_buffers.h): every rank composites its part
- * into its picture rows, then the collect brings the others' parts into rank 0's picture. */
-static int compose_spread_from_buffers(DeltaCompositor* c, const float* depth, const unsigned char* rgba,
-                                       const unsigned char background[3], unsigned char* picture,
-                                       DeltaComposeTimes* times, char* err, size_t errlen) {
+/* Direct send, and radix-k's single round, from the buffers (direct_buffers.h): rank 0 paints
+ * into the picture itself, and under radix-k every rank into its rows, which the collect then
+ * brings to rank 0. A sender whose image is bad sends refusals instead of its parts; the
+ * agreement comes at the end. */
+static int compose_from_buffers(DeltaCompositor* c, const float* depth, const unsigned char* rgba,
+                                const unsigned char background[3], unsigned char* picture,
+                                DeltaComposeTimes* times, char* err, size_t errlen) {
   const int me = c->ctx.my_node;
   uint8_t* out = me == 0 && picture ? picture : c->own_picture;
   long collect_mids[DIRECT_MAX_SPREAD];
   double t0 = dclock();
-  const int64_t bad = direct_spread_compose(&c->ctx, c->zbuf, depth, rgba, background, out, collect_mids);
-  direct_buffers_finish(&c->ctx, c->zbuf, out); /* zbuf empty again, whatever came */
+  int64_t bad;
+  if (c->spread) {
+    bad = direct_spread_compose(&c->ctx, c->zbuf, depth, rgba, background, out, collect_mids);
+    direct_buffers_finish(&c->ctx, c->zbuf, out); /* zbuf empty again, whatever came */
+  } else if (me == 0) {
+    bad = direct_buffers_receive(&c->ctx, c->zbuf, depth, rgba, background, out);
+    direct_buffers_finish(&c->ctx, c->zbuf, out);
+  } else {
+    bad = direct_buffers_send(&c->ctx, depth, rgba);
+  }
   double t2 = dclock();
-  direct_spread_collect(&c->ctx, out, collect_mids);
+  if (c->spread) direct_spread_collect(&c->ctx, out, collect_mids);
   const int failed = agree_images_good(c, bad, depth, err, errlen) != 0;
   double t3 = dclock();
+  /* packing, painting and compositing overlap: all of it is compose; the move of radix-k's
+   * finished parts and the agreement are collect's */
   if (times) report_times(times, 0.0, t2 - t0, t3 - t2, t3 - t0);
   return failed ? -1 : 0;
 }
@@ -187,8 +176,7 @@ static int compose_spread_from_buffers(DeltaCompositor* c, const float* depth, c
 int delta_compositor_compose(DeltaCompositor* c, const float* depth, const unsigned char* rgba,
                              const unsigned char background[3], unsigned char* picture,
                              DeltaComposeTimes* times, char* err, size_t errlen) {
-  if (c->direct) return compose_direct_from_buffers(c, depth, rgba, background, picture, times, err, errlen);
-  if (c->spread) return compose_spread_from_buffers(c, depth, rgba, background, picture, times, err, errlen);
+  if (c->direct || c->spread) return compose_from_buffers(c, depth, rgba, background, picture, times, err, errlen);
   const int me = c->ctx.my_node;
   double t0 = dclock(), prepared;
   /* a bad image takes part as nothing drawn */

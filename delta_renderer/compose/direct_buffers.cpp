@@ -140,9 +140,12 @@ static void hold_runs(ComposeContext* ctx, const unsigned char* msg, long from) 
   ctx->direct_held_count += spans;
 }
 
-/* This node's own band [begin, end) into the picture; *bad, if still -1, gets its first bad pixel. */
-static void paint_band(int64_t begin, int64_t end, const float* depth, const uint8_t* rgba,
+/* Band `piece` of this node's own range [lo, hi) into the picture; *bad, if still -1, gets its
+ * first bad pixel. */
+static void paint_band(int64_t lo, int64_t hi, int piece, int pieces, const float* depth, const uint8_t* rgba,
                        const uint8_t background[3], uint8_t* picture, int64_t* bad) {
+  int64_t begin, end;
+  piece_range(lo, hi, piece, pieces, &begin, &end);
   const int64_t b = direct_paint_picture(depth + begin, rgba + 4 * begin, end - begin, background, picture + 3 * begin);
   if (*bad < 0 && b >= 0) *bad = begin + b;
 }
@@ -171,19 +174,14 @@ static int64_t receive_parts(ComposeContext* ctx, pixel_t* zbuf, const float* de
   for (int m = 0; m < total; m++) {
     const int k = m & 1;
     int arrived = 0; /* msgdone's 1 completes (and releases) the receive, as msgwait does */
-    while (painted < pieces && !(arrived = (int)msgdone(rmid[k]))) {
-      piece_range(lo, hi, painted++, pieces, &begin, &end);
-      paint_band(begin, end, depth, rgba, background, picture, &bad);
-    }
+    while (painted < pieces && !(arrived = (int)msgdone(rmid[k])))
+      paint_band(lo, hi, painted++, pieces, depth, rgba, background, picture, &bad);
     if (!arrived) msgwait(rmid[k]);
     const long got = infocount(), from = infonode();
     if (from < 0 || from >= nodes || from == me || ctx->span_slot[from] >= pieces)
       compose_fatal(type, from, "no more of a sub-image comes from that node");
     const int p = ctx->span_slot[from]++;
-    while (painted <= p) {
-      piece_range(lo, hi, painted++, pieces, &begin, &end);
-      paint_band(begin, end, depth, rgba, background, picture, &bad);
-    }
+    while (painted <= p) paint_band(lo, hi, painted++, pieces, depth, rgba, background, picture, &bad);
     piece_range(lo, hi, p, pieces, &begin, &end);
     const int last = --band_left[p] == 0;
     const unsigned char* msg = ctx->span_recv[k];
@@ -206,10 +204,8 @@ static int64_t receive_parts(ComposeContext* ctx, pixel_t* zbuf, const float* de
     compose_charge(ctx); /* this node's composition of that message */
     rmid[k] = m + 2 < total ? irecv(type, ctx->span_recv[k], (long)ctx->span_capacity) : -1;
   }
-  while (painted < pieces) { /* alone, or nothing came into the last bands */
-    piece_range(lo, hi, painted++, pieces, &begin, &end);
-    paint_band(begin, end, depth, rgba, background, picture, &bad);
-  }
+  while (painted < pieces) /* alone, or nothing came into the last bands */
+    paint_band(lo, hi, painted++, pieces, depth, rgba, background, picture, &bad);
   for (int n = 0; n < nodes; n++) ctx->span_slot[n] = -1;
   c->pixels_scanned += hi - lo;
   return bad;
