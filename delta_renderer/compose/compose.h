@@ -85,6 +85,8 @@ struct ComposeOptions {
                            sort-last renderer's default, the paper's) */
   int ppb_boxes;        /* PPB: PPB_BOXES_LIST (the default here) or PPB_BOXES_SCAN (the sort-last
                            renderer's default, the paper's) */
+  int dpf_queues;       /* DPF/DPFL: DPF_QUEUES_LIST (the default here) or DPF_QUEUES_SCAN (the
+                           sort-last renderer's default on the simulated machines, the paper's) */
   int sync_prepared;    /* 1: the schemes that do not overlap rendering meet (gsync) once their
                            pre-processing is done, before composing: the wait for the slowest
                            renderer falls before the Rend mark, not in Comp (the sort-last
@@ -101,6 +103,15 @@ enum BsExchange { BS_EXCHANGE_ORDERED = 0, BS_EXCHANGE_BOTH = 1 };
  * Z-buffer, O(screen), as §4.4's PPB had to without hardware that finds active pixels (its Rend
  * in Table 6 is DPF's plus a constant 13-21 ms from 16 to 512 nodes: docs/SIMULATED_DELTA.md). */
 enum PpbBoxes { PPB_BOXES_LIST = 0, PPB_BOXES_SCAN = 1 };
+
+/* Where DPF's and DPFL's queues come from (compose_dpf.cpp). LIST: the renderer's list of the
+ * pixels it drew, before the Rend mark (the O(active pixels) pre-processing of a modern sparse
+ * compositor); SCAN: once the composition begins, a pass over the pixels of the full-screen local
+ * Z-buffer (§3.2) that this node does not own, O(screen) and counted in Comp, as §4.5's stages
+ * send their regions Z_k of it. Table 6's DPF and DPFL Comp stay at 0.033-0.035 s from 32 to 512
+ * nodes where DPFS's and DPFSL's, which forward their pixels from the A- and B-type buffers
+ * (§4.7), fall to 0.012-0.025 s: docs/SIMULATED_DELTA.md. */
+enum DpfQueues { DPF_QUEUES_LIST = 0, DPF_QUEUES_SCAN = 1 };
 
 void compose_options_default(ComposeOptions* opt);
 

@@ -1,9 +1,9 @@
 /* compose_frame.cpp: one frame's composition by the context's scheme (compose.h): the counters
  * cleared, the scheme's pre-processing (Rend's, §5: from the renderer's active-pixel list when
- * one came, else a scan; or, for a caller's depth and RGBA buffers, with their conversion to keys),
- * then the scheme of its own file; and the reset of what it wrote. The
- * only file that calls the schemes, so a scheme depends on the contract and the contract on no
- * scheme. */
+ * one came, else a scan; or, for a caller's depth and RGBA buffers, with their conversion to keys;
+ * but Comp's for DPF's and DPFL's pass over the Z-buffer, DPF_QUEUES_SCAN), then the scheme of
+ * its own file; and the reset of what it wrote. The only file that calls the schemes, so a
+ * scheme depends on the contract and the contract on no scheme. */
 #include "compose.h"
 #include "nx.h"
 
@@ -45,11 +45,20 @@ static void frame_begin(ComposeContext* ctx) {
   ctx->audit_epoch += 2;
 }
 
+static int dpf_scheme(const ComposeContext* ctx) {
+  return ctx->opt.scheme == SCHEME_DPF || ctx->opt.scheme == SCHEME_DPFL;
+}
+
+/* DPF/DPFL with their queues made before the Rend mark (DpfQueues, compose.h). */
+static int dpf_queues_listed(const ComposeContext* ctx) {
+  return dpf_scheme(ctx) && ctx->opt.dpf_queues == DPF_QUEUES_LIST;
+}
+
 /* The pre-processing from an image of keys (and its list of drawn pixels, or NULL). */
 static void frame_prepare(ComposeContext* ctx, pixel_t* zbuf, const uint32_t* active, int64_t count) {
   if (ctx->opt.scheme == SCHEME_PPB)
     compose_ppb_prepare(ctx, zbuf, ctx->opt.ppb_boxes == PPB_BOXES_SCAN ? NULL : active, count);
-  if (ctx->opt.scheme == SCHEME_DPF || ctx->opt.scheme == SCHEME_DPFL) compose_dpf_prepare(ctx, zbuf, active, count);
+  if (dpf_queues_listed(ctx)) compose_dpf_prepare(ctx, zbuf, active, count);
 }
 
 /* The pre-processing done: Rend ends here (§5), then the scheme. */
@@ -64,7 +73,13 @@ static void frame_run(ComposeContext* ctx, pixel_t* zbuf, double* prepared_at) {
     case SCHEME_PP: compose_pp(ctx, zbuf); break;
     case SCHEME_PPB: compose_ppb(ctx, zbuf); break;
     case SCHEME_DPF:
-    case SCHEME_DPFL: compose_dpf(ctx, zbuf); break;
+    case SCHEME_DPFL:
+      if (!dpf_queues_listed(ctx)) { /* the queues from a pass over the Z-buffer, in Comp */
+        compose_dpf_prepare(ctx, zbuf, NULL, 0);
+        compose_charge(ctx);
+      }
+      compose_dpf(ctx, zbuf);
+      break;
     case SCHEME_DIRECT: compose_direct(ctx, zbuf); break;
     case SCHEME_RADIXK: compose_radixk(ctx, zbuf); break;
     case SCHEME_SWAP23: compose_swap23(ctx, zbuf); break;
@@ -89,7 +104,7 @@ int64_t compose_frame_buffers(ComposeContext* ctx, const float* depth, const uin
                               uint32_t* active, int64_t* count, double* prepared_at) {
   frame_begin(ctx);
   int64_t bad;
-  if (active && !ctx->audit_stamp && (ctx->opt.scheme == SCHEME_DPF || ctx->opt.scheme == SCHEME_DPFL)) {
+  if (active && !ctx->audit_stamp && dpf_queues_listed(ctx)) {
     bad = compose_dpf_prepare_buffers(ctx, depth, rgba, zbuf, active, count);
   } else {
     if (active) {

@@ -147,6 +147,7 @@ static int run_plan(SortlastRun* r) {
   copt.poll_every = so->poll_every;
   copt.bs_exchange = so->bs_exchange;
   copt.ppb_boxes = so->ppb_boxes;
+  copt.dpf_queues = so->dpf_queues;
   copt.sync_prepared = so->sync_after_render;
   copt.pixel_layout = options_pixel_layout(&ropts->settings); /* the depth it renders */
   if (compose_init(&r->ctx, &copt, r->nodes, r->me, r->err, sizeof r->err) != 0) {

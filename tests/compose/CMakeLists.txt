@@ -196,20 +196,27 @@ if(TARGET delta_sortlast)
                      COMMAND ${SORTLAST} --scene ${COMPOSE_TEST_DIR}/data/three.nff --scheme dpfsl --check --frames 2 --quiet)
   delta_add_mpi_test(NAME compose.check.empty_frame NP 4 TIMEOUT 120
                      COMMAND ${SORTLAST} --scene ${COMPOSE_TEST_DIR}/data/backfacing.nff --scheme ppb --check --frames 2 --quiet)
-  # The pre-processing of DPF and DPFL, and of PPB with --ppb-boxes list, takes the rasteriser's
-  # list of the pixels it drew, not the screen (none scanned, every active pixel queued;
-  # docs/COMPOSITION.md), 2 ranks; PPB's default (the paper's) is one pass over the screen.
-  foreach(run "dpf;dpf;" "dpfl;dpfl;" "ppb;ppb;--ppb-boxes;list" "ppb.scan;ppb;")
+  # The pre-processing of DPF and DPFL (under a real MPI, their default), and of PPB with
+  # --ppb-boxes list, takes the rasteriser's list of the pixels it drew, not the screen (none
+  # scanned, every active pixel queued; docs/COMPOSITION.md), 2 ranks; PPB's default (the paper's)
+  # is one pass over the screen, and DPF's and DPFL's --dpf-queues scan (the paper's, the default on
+  # the simulated machines) one over the half of it that the other node owns.
+  foreach(run "dpf;dpf;" "dpfl;dpfl;" "ppb;ppb;--ppb-boxes;list" "ppb.scan;ppb;" "dpf.scan;dpf;--dpf-queues;scan"
+              "dpfl.scan;dpfl;--dpf-queues;scan")
     list(GET run 0 name)
     list(GET run 1 scheme)
     list(SUBLIST run 2 -1 extra)
     set(mode list)
-    if(name STREQUAL "ppb.scan")
+    set(scanned 16384)
+    if(name MATCHES "scan$")
       set(mode scan)
+    endif()
+    if(name MATCHES "^dpf")
+      set(scanned 8192)
     endif()
     set(report ${CMAKE_CURRENT_BINARY_DIR}/active_list_${name}.json)
     add_test(NAME compose.check.active_list.${name}
-             COMMAND ${CMAKE_COMMAND} -DREPORT=${report} -DSCREEN=16384 -DMODE=${mode}
+             COMMAND ${CMAKE_COMMAND} -DREPORT=${report} -DSCREEN=16384 -DMODE=${mode} -DSCANNED=${scanned}
                      "-DCMD=${DELTA_MPIEXEC};${DELTA_MPIRUN_FLAGS};-np;2;${SORTLAST};--scene;teapot;--scheme;${scheme};${extra};--res;128;--frames;2;--check;--quiet;--report;${report}"
                      -P ${COMPOSE_TEST_DIR}/active_list_report.cmake)
     set_tests_properties(compose.check.active_list.${name} PROPERTIES TIMEOUT 120 LABELS mpi PROCESSORS 2)
@@ -223,6 +230,11 @@ if(TARGET delta_sortlast)
       delta_add_mpi_test(NAME compose.check.clear.${scheme}.np${np} NP ${np} TIMEOUT 120
                          COMMAND ${SORTLAST} --scene teapot --scheme ${scheme} --res 128 --frames 8 --check --quiet)
     endforeach()
+  endforeach()
+  # the same with DPF's and DPFL's queues from the paper's pass over the Z-buffer (--dpf-queues scan)
+  foreach(scheme dpf dpfl)
+    delta_add_mpi_test(NAME compose.check.clear.${scheme}.scan.np6 NP 6 TIMEOUT 120
+                       COMMAND ${SORTLAST} --scene teapot --scheme ${scheme} --dpf-queues scan --res 128 --frames 8 --check --quiet)
   endforeach()
   # bad use: a clear message, a non-zero exit on every rank, no hang
   set(MPI_RUN ${DELTA_MPIEXEC} ${DELTA_MPIRUN_FLAGS})

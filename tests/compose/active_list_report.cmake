@@ -5,8 +5,9 @@
 # drew: the driver counts them apart); some node must have drawn something; and the clear of
 # frame 2 resets fewer pixels than the screen (what frame 1 drew and composed) but not none.
 # With -DMODE=scan (PPB's --ppb-boxes scan, the paper's) the pre-processing is one pass over the
-# screen instead: pixels_scanned is SCREEN and nothing is queued.
-#   cmake -DCMD="mpirun;...;--report;r.json" -DREPORT=r.json -DSCREEN=16384 [-DMODE=scan] -P active_list_report.cmake
+# screen instead: pixels_scanned is SCREEN and nothing is queued; -DSCANNED=K for a pass over K
+# pixels (DPF's and DPFL's --dpf-queues scan: the pixels a node does not own, SCREEN - SCREEN / N).
+#   cmake -DCMD="mpirun;...;--report;r.json" -DREPORT=r.json -DSCREEN=16384 [-DMODE=scan [-DSCANNED=K]] -P active_list_report.cmake
 execute_process(COMMAND ${CMD} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}${err}")
 if(NOT rc EQUAL 0)
@@ -28,8 +29,11 @@ foreach(f RANGE ${last_frame})
     endforeach()
     message("frame ${f} node ${n}: active ${active_pixels}, scanned ${pixels_scanned}, queued ${pixels_queued}, cleared ${pixels_cleared}")
     if(MODE STREQUAL "scan")
-      if(NOT pixels_scanned EQUAL SCREEN OR NOT pixels_queued EQUAL 0)
-        message(FATAL_ERROR "frame ${f} node ${n}: ${pixels_scanned} pixels scanned of ${SCREEN}, ${pixels_queued} queued; a scan looks at every pixel and queues none")
+      if(NOT DEFINED SCANNED)
+        set(SCANNED ${SCREEN})
+      endif()
+      if(NOT pixels_scanned EQUAL SCANNED OR NOT pixels_queued EQUAL 0)
+        message(FATAL_ERROR "frame ${f} node ${n}: ${pixels_scanned} pixels scanned, ${pixels_queued} queued; the scan looks at ${SCANNED} pixels and queues none")
       endif()
     else()
       if(NOT pixels_scanned EQUAL 0)

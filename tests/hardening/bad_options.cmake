@@ -71,6 +71,8 @@ hard_fail(opt_poll_every_word 2 "^delta_render: --poll-every: 'often' is neither
           CMD ${DR} --scene teapot --poll-every often)
 hard_fail(opt_ppb_boxes 2 "^delta_render: --ppb-boxes: 'both' is not one of scan, list"
           CMD ${DR} --scene teapot --ppb-boxes both)
+hard_fail(opt_dpf_queues 2 "^delta_render: --dpf-queues: 'both' is not one of scan, list"
+          CMD ${DR} --scene teapot --dpf-queues both)
 hard_fail(opt_mesh_too_long 2 "^delta_render: --mesh: value longer than 63 characters"
           CMD ${DR} --scene teapot --mesh 1x000000000000000000000000000000000000000000000000000000000000000001)
 hard_fail(opt_report_missing 2 "^delta_render: --report needs a value" CMD ${DR} --scene teapot --report)
