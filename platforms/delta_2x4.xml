@@ -31,7 +31,7 @@
            topology="TORUS" topo_parameters="8,4"
            bw="8000000Bps" lat="0.05us" sharing_policy="SPLITDUPLEX"
            loopback_bw="8000000Bps" loopback_lat="0us">
-    <prop id="x_link_bw" value="5000000"/>
+    <prop id="x_link_bw" value="8000000"/>
     <prop id="x_link_step" value="1"/>
   </cluster>
 </platform>

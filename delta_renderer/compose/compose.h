@@ -85,8 +85,8 @@ struct ComposeOptions {
                            sort-last renderer's default, the paper's) */
   int ppb_boxes;        /* PPB: PPB_BOXES_LIST (the default here) or PPB_BOXES_SCAN (the sort-last
                            renderer's default, the paper's) */
-  int dpf_queues;       /* DPF/DPFL: DPF_QUEUES_LIST (the default here) or DPF_QUEUES_SCAN (the
-                           sort-last renderer's default on the simulated machines, the paper's) */
+  int dpf_queues;       /* DPF/DPFL: DPF_QUEUES_LIST (the default) or DPF_QUEUES_SCAN (the
+                           paper's, as docs/SIMULATED_DELTA.md's session 17 reads it) */
   int sync_prepared;    /* 1: the schemes that do not overlap rendering meet (gsync) once their
                            pre-processing is done, before composing: the wait for the slowest
                            renderer falls before the Rend mark, not in Comp (the sort-last
@@ -108,9 +108,9 @@ enum PpbBoxes { PPB_BOXES_LIST = 0, PPB_BOXES_SCAN = 1 };
  * pixels it drew, before the Rend mark (the O(active pixels) pre-processing of a modern sparse
  * compositor); SCAN: once the composition begins, a pass over the pixels of the full-screen local
  * Z-buffer (§3.2) that this node does not own, O(screen) and counted in Comp, as §4.5's stages
- * send their regions Z_k of it. Table 6's DPF and DPFL Comp stay at 0.033-0.035 s from 32 to 512
- * nodes where DPFS's and DPFSL's, which forward their pixels from the A- and B-type buffers
- * (§4.7), fall to 0.012-0.025 s: docs/SIMULATED_DELTA.md. */
+ * send their regions Z_k of it. Table 6's DPFL Comp stays at 0.033-0.037 s from 32 to 512 nodes
+ * where DPFS's and DPFSL's, which forward their pixels from the A- and B-type buffers (§4.7),
+ * fall to 0.012-0.025 s on 256 and 512: docs/SIMULATED_DELTA.md, "Session 17". */
 enum DpfQueues { DPF_QUEUES_LIST = 0, DPF_QUEUES_SCAN = 1 };
 
 void compose_options_default(ComposeOptions* opt);

@@ -10,9 +10,9 @@
  * (render.h's ZBuffer::active) and the queues are built from that list once the frame is drawn,
  * in O(active pixels) and in the order drawn (the composition is the unsigned minimum, so no
  * order changes a bit). An image that comes without a list (sub-images from files, a caller's
- * buffers) is scanned instead: every pixel this node does not own. So is the paper's renderer's
- * (DPF_QUEUES_SCAN, compose.h: the sort-last renderer's default on the simulated machines), once
- * the composition has begun, in Comp (compose_frame.cpp).
+ * buffers) is scanned instead: every pixel this node does not own. So is the sort-last
+ * renderer's with --dpf-queues scan (DPF_QUEUES_SCAN, compose.h), once the composition has begun,
+ * in Comp (compose_frame.cpp).
  * What the composition writes into the local image is its final region and, in phase 1, the
  * positions of row neighbours' parts where nothing was drawn (listed as they fill), so a
  * tracked Z-buffer is cleared by those and the renderer's list (compose_dpf_clear_written).

@@ -22,8 +22,7 @@ struct SortlastOptions {
   int poll_every;           /* --poll-every (30) */
   int bs_exchange;          /* --bs-exchange ordered|both (BsExchange, compose.h; default ordered) */
   int ppb_boxes;            /* --ppb-boxes scan|list (PpbBoxes, compose.h; default scan) */
-  int dpf_queues;           /* --dpf-queues scan|list (DpfQueues, compose.h; default scan on the
-                               simulated machines, list under a real MPI) */
+  int dpf_queues;           /* --dpf-queues scan|list (DpfQueues, compose.h; default list) */
   int sync_after_render;    /* --sync-after-render: ComposeOptions::sync_prepared */
   int check;                /* --check: node 0 renders each frame alone and compares */
   char report[OPTIONS_PATH_LEN];    /* --report FILE.json */

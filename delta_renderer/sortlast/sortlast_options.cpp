@@ -21,8 +21,9 @@ void sortlast_options_default(SortlastOptions* so) {
   so->poll_every = nx_is_simulated() ? COMPOSE_DEFAULT_POLL_EVERY : COMPOSE_POLL_AUTO;
   so->bs_exchange = BS_EXCHANGE_ORDERED; /* the paper's BS (compose_bs.cpp) */
   so->ppb_boxes = PPB_BOXES_SCAN;        /* the paper's PPB (compose.h's PpbBoxes) */
-  /* the paper's DPF on the simulated machines (compose.h's DpfQueues); O(active pixels) on a real one */
-  so->dpf_queues = nx_is_simulated() ? DPF_QUEUES_SCAN : DPF_QUEUES_LIST;
+  /* O(active pixels); scan is the paper's DPF as session 17 read it, not yet the calibrated
+   * model's (compose.h's DpfQueues; docs/SIMULATED_DELTA.md, "Session 17") */
+  so->dpf_queues = DPF_QUEUES_LIST;
 }
 
 void sortlast_usage(FILE* f) {
@@ -42,10 +43,10 @@ void sortlast_usage(FILE* f) {
           "                        node first (ordered, the default: the paper's BS), or both at once\n"
           "  --ppb-boxes scan|list PPB: its first boxes from a pass over the whole Z-buffer (scan, the\n"
           "                        default: the paper's PPB) or from the list of the pixels drawn\n"
-"  --dpf-queues scan|list  DPF/DPFL: the pixels to send from a pass over the Z-buffer as the\n"
-          "                        composition begins (scan, counted in Comp: the paper's DPF, the\n"
-          "                        default on the simulated machines) or from the list of the pixels\n"
-          "                        drawn, before Rend ends (list, the default under a real MPI)\n"
+"  --dpf-queues scan|list  DPF/DPFL: the pixels to send from the list of the pixels drawn,\n"
+          "                        before Rend ends (list, the default), or from a pass over the\n"
+          "                        Z-buffer as the composition begins (scan, counted in Comp: the\n"
+          "                        paper's DPF as read in docs/SIMULATED_DELTA.md, \"Session 17\")\n"
           "  --sync-after-render   the schemes that do not overlap rendering: every node waits for\n"
           "                        the others (gsync) before composing, the wait counted in Rend\n"
           "  --report FILE.json    per frame and node: Rend, Comp, messages, bytes, pixels\n"

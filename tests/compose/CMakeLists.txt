@@ -196,11 +196,10 @@ if(TARGET delta_sortlast)
                      COMMAND ${SORTLAST} --scene ${COMPOSE_TEST_DIR}/data/three.nff --scheme dpfsl --check --frames 2 --quiet)
   delta_add_mpi_test(NAME compose.check.empty_frame NP 4 TIMEOUT 120
                      COMMAND ${SORTLAST} --scene ${COMPOSE_TEST_DIR}/data/backfacing.nff --scheme ppb --check --frames 2 --quiet)
-  # The pre-processing of DPF and DPFL (under a real MPI, their default), and of PPB with
-  # --ppb-boxes list, takes the rasteriser's list of the pixels it drew, not the screen (none
-  # scanned, every active pixel queued; docs/COMPOSITION.md), 2 ranks; PPB's default (the paper's)
-  # is one pass over the screen, and DPF's and DPFL's --dpf-queues scan (the paper's, the default on
-  # the simulated machines) one over the half of it that the other node owns.
+  # The pre-processing of DPF and DPFL, and of PPB with --ppb-boxes list, takes the rasteriser's
+  # list of the pixels it drew, not the screen (none scanned, every active pixel queued;
+  # docs/COMPOSITION.md), 2 ranks; PPB's default (the paper's) is one pass over the screen, and
+  # DPF's and DPFL's --dpf-queues scan one over the half of it that the other node owns.
   foreach(run "dpf;dpf;" "dpfl;dpfl;" "ppb;ppb;--ppb-boxes;list" "ppb.scan;ppb;" "dpf.scan;dpf;--dpf-queues;scan"
               "dpfl.scan;dpfl;--dpf-queues;scan")
     list(GET run 0 name)
