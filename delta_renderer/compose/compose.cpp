@@ -57,7 +57,7 @@ void compose_options_default(ComposeOptions* opt) {
   opt->pixel_layout = PIXEL_WIRE_F32; /* the paper's 12-byte active pixel */
   opt->bs_exchange = BS_EXCHANGE_BOTH;  /* a compositor's BS; the paper's renderer asks for ORDERED */
   opt->ppb_boxes = PPB_BOXES_LIST;      /* a compositor's PPB; the paper's renderer asks for SCAN */
-  opt->dpf_queues = DPF_QUEUES_LIST;    /* a compositor's DPF; the paper's renderer asks for SCAN */
+  opt->dpf_queues = DPF_QUEUES_LIST;    /* the sort-last renderer's too; SCAN only when asked */
 }
 
 void compose_counters_clear(ComposeCounters* c) { memset(c, 0, sizeof *c); }

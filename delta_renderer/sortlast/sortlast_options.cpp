@@ -43,7 +43,7 @@ void sortlast_usage(FILE* f) {
           "                        node first (ordered, the default: the paper's BS), or both at once\n"
           "  --ppb-boxes scan|list PPB: its first boxes from a pass over the whole Z-buffer (scan, the\n"
           "                        default: the paper's PPB) or from the list of the pixels drawn\n"
-"  --dpf-queues scan|list  DPF/DPFL: the pixels to send from the list of the pixels drawn,\n"
+          "  --dpf-queues scan|list  DPF/DPFL: the pixels to send from the list of the pixels drawn,\n"
           "                        before Rend ends (list, the default), or from a pass over the\n"
           "                        Z-buffer as the composition begins (scan, counted in Comp: the\n"
           "                        paper's DPF as read in docs/SIMULATED_DELTA.md, \"Session 17\")\n"
